@@ -1,0 +1,109 @@
+#pragma once
+// Camera models: projection of camera-frame points (x right, y down, z forward) to pixels, unprojection to unit
+// bearings, and the analytic 2x3 Jacobian of the pixel with respect to the camera-frame point.
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace raves {
+
+using Matrix23d = Eigen::Matrix<double, 2, 3>;
+
+class CameraModel {
+ public:
+  CameraModel(int width, int height) : width_(width), height_(height) {}
+  virtual ~CameraModel() = default;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// "pinhole", "fisheye" or "equirectangular".
+  virtual std::string name() const = 0;
+
+  /// The pixel of a camera-frame point, or nothing where the model cannot image it (behind the camera,
+  /// outside the range where the distortion is one-to-one). The pixel may lie outside the image.
+  virtual std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p, Matrix23d* jacobian = nullptr) const = 0;
+  /// The unit bearing of a pixel, or nothing where the model has none.
+  virtual std::optional<Eigen::Vector3d> unproject(const Eigen::Vector2d& pixel) const = 0;
+  /// The same model for an image resized by `scale` in both directions.
+  virtual std::unique_ptr<CameraModel> scaled(double scale) const = 0;
+  virtual std::unique_ptr<CameraModel> clone() const = 0;
+
+  bool inImage(const Eigen::Vector2d& px, double margin = 0.0) const {
+    return px.x() >= margin && px.y() >= margin && px.x() < width_ - margin && px.y() < height_ - margin;
+  }
+
+ protected:
+  int width_;
+  int height_;
+};
+
+/// Pinhole with OpenCV's radial-tangential distortion (plumb_bob / rational_polynomial):
+/// coefficients k1 k2 p1 p2 [k3 [k4 k5 k6]], in OpenCV's order.
+class PinholeCamera final : public CameraModel {
+ public:
+  PinholeCamera(int width, int height, double fx, double fy, double cx, double cy,
+                std::vector<double> distortion = {});
+
+  std::string name() const override { return "pinhole"; }
+  std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p, Matrix23d* jacobian = nullptr) const override;
+  std::optional<Eigen::Vector3d> unproject(const Eigen::Vector2d& pixel) const override;
+  std::unique_ptr<CameraModel> scaled(double scale) const override;
+  std::unique_ptr<CameraModel> clone() const override { return std::make_unique<PinholeCamera>(*this); }
+
+  Eigen::Matrix3d K() const;
+  /// The coefficients as given (4, 5 or 8 of them; empty for none).
+  const std::vector<double>& distortion() const { return distortion_; }
+  bool hasDistortion() const;
+  /// Largest normalised image radius up to which the distortion is one-to-one.
+  double maxValidRadius() const { return max_radius_; }
+
+  /// Distorted normalised coordinates of undistorted ones, with the 2x2 Jacobian.
+  Eigen::Vector2d distort(const Eigen::Vector2d& xy, Eigen::Matrix2d* jacobian = nullptr) const;
+
+ private:
+  double fx_, fy_, cx_, cy_;
+  std::vector<double> distortion_;
+  double k_[6] = {0, 0, 0, 0, 0, 0};  // k1..k6
+  double p_[2] = {0, 0};
+  double max_radius_;
+};
+
+/// OpenCV's fisheye (equidistant) model, theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8),
+/// extended beyond 90 degrees off-axis (theta measured from the optical axis, so points with z <= 0 still image).
+class FisheyeCamera final : public CameraModel {
+ public:
+  FisheyeCamera(int width, int height, double fx, double fy, double cx, double cy, std::vector<double> k = {},
+                double max_theta_rad = 0.0 /* 0: as far as the model is one-to-one, at most pi */);
+
+  std::string name() const override { return "fisheye"; }
+  std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p, Matrix23d* jacobian = nullptr) const override;
+  std::optional<Eigen::Vector3d> unproject(const Eigen::Vector2d& pixel) const override;
+  std::unique_ptr<CameraModel> scaled(double scale) const override;
+  std::unique_ptr<CameraModel> clone() const override { return std::make_unique<FisheyeCamera>(*this); }
+
+  Eigen::Matrix3d K() const;
+  const std::vector<double>& distortion() const { return k_; }
+  double maxTheta() const { return max_theta_; }
+
+ private:
+  double thetaD(double theta, double* derivative = nullptr) const;
+  double fx_, fy_, cx_, cy_;
+  std::vector<double> k_;
+  double max_theta_;
+};
+
+/// Equirectangular (360 x 180 degrees): u grows with longitude atan2(x, z), v with latitude asin(y / |p|).
+class EquirectangularCamera final : public CameraModel {
+ public:
+  EquirectangularCamera(int width, int height) : CameraModel(width, height) {}
+
+  std::string name() const override { return "equirectangular"; }
+  std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p, Matrix23d* jacobian = nullptr) const override;
+  std::optional<Eigen::Vector3d> unproject(const Eigen::Vector2d& pixel) const override;
+  std::unique_ptr<CameraModel> scaled(double scale) const override;
+  std::unique_ptr<CameraModel> clone() const override { return std::make_unique<EquirectangularCamera>(*this); }
+};
+
+}  // namespace raves
