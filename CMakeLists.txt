@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(liblzf REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(nanoflann REQUIRED)
 
 # One static library per role, each globbing its own folder, so a stage is added by adding files.
 function(raves_module name)
@@ -46,12 +47,13 @@ raves_module(core DEPS Eigen3::Eigen PRIVATE_DEPS ${OpenCV_LIBS} spdlog::spdlog)
 raves_module(io DEPS raves_core PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json yaml-cpp liblzf::liblzf)
 raves_module(render DEPS raves_core PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
 raves_module(sim DEPS raves_core raves_io raves_render PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json TBB::tbb)
-raves_module(calib DEPS raves_core raves_render PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
+raves_module(features DEPS raves_core PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb nanoflann::nanoflann)
+raves_module(calib DEPS raves_core raves_render raves_features PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
 raves_module(eval DEPS raves_core raves_render raves_calib PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 raves_module(report DEPS raves_core raves_io raves_calib raves_eval PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json yaml-cpp)
 
 add_library(raves INTERFACE)
-target_link_libraries(raves INTERFACE raves_core raves_io raves_render raves_sim raves_calib raves_eval raves_report)
+target_link_libraries(raves INTERFACE raves_core raves_io raves_render raves_features raves_sim raves_calib raves_eval raves_report)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(raves-calib ${cli_sources})

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libopencv-dev libtbb-dev
+  libeigen3-dev libopencv-dev libtbb-dev libnanoflann-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev liblzf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -1,0 +1,35 @@
+#pragma once
+// Camera intrinsics files, detected by content:
+//  - ROS camera_info YAML (image_width, image_height, camera_matrix, distortion_model plumb_bob /
+//    rational_polynomial / equidistant, distortion_coefficients);
+//  - OpenCV FileStorage YAML (camera_matrix, distortion_coefficients, image_width / image_height);
+//  - plain JSON {"model": "pinhole"|"fisheye"|"equirectangular", "width", "height", "K": 3x3,
+//    "distortion_model": "radtan"|"equidistant"|"none", "D": [...]} (the form ../shared/data/cases.json uses);
+//  - KITTI object calibration text (K from P2; it has no image size, so the size must be given).
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "raves/core/camera.hpp"
+
+namespace raves {
+
+struct ImageSize {
+  int width = 0;
+  int height = 0;
+};
+
+/// Reads a camera file. `image_size` fills in a size the file lacks; when the file has one and it differs,
+/// that is an InputError (the intrinsics belong to another image).
+std::unique_ptr<CameraModel> readCamera(const std::filesystem::path& path,
+                                        std::optional<ImageSize> image_size = std::nullopt);
+/// The plain-JSON form, from text (used for cases.json entries too).
+std::unique_ptr<CameraModel> cameraFromJsonText(const std::string& json_text, const std::string& source = "json");
+/// ROS camera_info YAML, which every reader above accepts back.
+void writeCameraInfoYaml(const std::filesystem::path& path, const CameraModel& camera);
+
+/// Throws InputError naming `image_source` when the image size differs from the camera's.
+void checkImageMatchesCamera(const std::string& image_source, ImageSize image, const CameraModel& camera);
+
+}  // namespace raves
