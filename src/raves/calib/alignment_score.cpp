@@ -1,0 +1,101 @@
+#include "raves/calib/alignment_score.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+#include "raves/core/opencv_bridge.hpp"
+#include "raves/features/image_edges.hpp"
+
+namespace raves {
+
+namespace {
+
+// Blurs a mask of edge hits into a proximity map peaking near 1 on an edge line, then subtracts the local mean
+// over a window several blur widths wide (the chance level of that neighbourhood).
+ImageF proximityMap(ImageF hits, double sigma) {
+  cv::Mat m = asMat(hits);
+  cv::GaussianBlur(m, m, cv::Size(), sigma);
+  m *= std::sqrt(2 * std::numbers::pi) * sigma;  // a unit line blurred by sigma peaks at 1 / (sqrt(2 pi) sigma)
+  cv::min(m, 1.0, m);
+  cv::Mat local;
+  const int window = 2 * int(std::ceil(4 * sigma)) + 1;
+  cv::blur(m, local, cv::Size(window, window));
+  m -= local;
+  return hits;
+}
+
+// Orientation bin of a line direction angle in [0, pi), with the fractional position for soft assignment.
+double binPosition(double angle, int bins) {
+  double a = std::fmod(angle, std::numbers::pi);
+  if (a < 0) a += std::numbers::pi;
+  return a / std::numbers::pi * bins;
+}
+
+}  // namespace
+
+AlignmentScorer::AlignmentScorer(const ImageEdges& edges, const CameraModel& camera, double scale, double sigma_px)
+    : camera_(camera.scaled(scale)) {
+  const int w = camera_->width(), h = camera_->height();
+  std::vector<ImageF> hits(kBins, ImageF(w, h, 1, 0.f));
+  ImageF all(w, h, 1, 0.f);
+  const double sx = double(w) / edges.width, sy = double(h) / edges.height;
+  for (const auto& e : edges.pixels) {
+    const int x = int(std::lround((e.position.x() + 0.5) * sx - 0.5));
+    const int y = int(std::lround((e.position.y() + 0.5) * sy - 0.5));
+    if (!all.contains(x, y)) continue;
+    // Scaling merges several edge pixels into one map pixel: count each map pixel once per bin.
+    all.at(x, y) = 1.f;
+    const double pos = binPosition(std::atan2(e.normal.x(), -e.normal.y()), kBins) - 0.5;
+    const int lo = int(std::floor(pos));
+    const float frac = float(pos - lo);
+    auto& a = hits[(lo + kBins) % kBins].at(x, y);
+    auto& b = hits[(lo + 1) % kBins].at(x, y);
+    a = std::max(a, 1.f - frac);
+    b = std::max(b, frac);
+  }
+  for (auto& m : hits) oriented_.push_back(proximityMap(std::move(m), sigma_px));
+  any_ = proximityMap(std::move(all), sigma_px);
+}
+
+double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T) const {
+  if (edges.size() == 0) return 0.0;
+  const Eigen::Matrix3f R = T.rotation().cast<float>();
+  const Eigen::Vector3f t = T.translation().cast<float>();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Eigen::Vector3f pc = R * edges.points[i] + t;
+    const auto px = camera_->project(pc.cast<double>());
+    if (!px || !camera_->inImage(*px)) continue;
+    const int x = int(px->x() + 0.5), y = int(px->y() + 0.5);
+    if (!any_.contains(x, y)) continue;
+    const Eigen::Vector3f& d = edges.directions[i];
+    if (d.squaredNorm() < 0.25f) {
+      sum += any_.at(x, y);
+      continue;
+    }
+    // The direction's image: project a second point a small step along the edge.
+    const auto px2 = camera_->project((pc + (0.02f * pc.norm()) * (R * d)).cast<double>());
+    if (!px2) continue;
+    const Eigen::Vector2d dir = *px2 - *px;
+    if (dir.squaredNorm() < 1e-6) {  // the edge points at the camera: its image has no orientation
+      sum += any_.at(x, y);
+      continue;
+    }
+    const double pos = binPosition(std::atan2(dir.y(), dir.x()), kBins);
+    sum += oriented_[std::min(kBins - 1, int(pos))].at(x, y);
+  }
+  return sum / double(edges.size());
+}
+
+double AlignmentScorer::visibleFraction(const EdgeCloud& edges, const Eigen::Isometry3d& T) const {
+  if (edges.size() == 0) return 0.0;
+  std::size_t visible = 0;
+  for (const auto& p : edges.points) {
+    const auto px = camera_->project(T * p.cast<double>());
+    if (px && camera_->inImage(*px)) ++visible;
+  }
+  return double(visible) / double(edges.size());
+}
+
+}  // namespace raves

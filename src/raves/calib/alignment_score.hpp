@@ -1,0 +1,43 @@
+#pragma once
+// How well LiDAR edge points, projected with a candidate extrinsic, fall on image edges of the same
+// orientation, better than chance. The image edges are blurred into proximity maps, one per orientation bin,
+// and each map has its local mean subtracted: a point landing in densely textured areas (foliage, gravel),
+// where any pose would find an edge nearby, scores about zero, and only alignment beyond chance counts.
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "raves/core/camera.hpp"
+#include "raves/core/image.hpp"
+
+namespace raves {
+
+struct ImageEdges;
+
+/// 3D edge points (LiDAR frame) with unit directions (zero where unknown).
+struct EdgeCloud {
+  std::vector<Eigen::Vector3f> points;
+  std::vector<Eigen::Vector3f> directions;
+  std::size_t size() const { return points.size(); }
+};
+
+class AlignmentScorer {
+ public:
+  /// Maps at `scale` times the camera's resolution, with a proximity blur of `sigma_px` map pixels.
+  AlignmentScorer(const ImageEdges& edges, const CameraModel& camera, double scale, double sigma_px);
+
+  /// Mean chance-corrected proximity over all edge points (points out of view count zero), in [-1, 1].
+  double score(const EdgeCloud& edges, const Eigen::Isometry3d& T_camera_lidar) const;
+  /// Fraction of the edge points that project into the image.
+  double visibleFraction(const EdgeCloud& edges, const Eigen::Isometry3d& T_camera_lidar) const;
+
+  const CameraModel& camera() const { return *camera_; }
+
+ private:
+  static constexpr int kBins = 6;  // 30 degrees of line orientation each
+  std::unique_ptr<CameraModel> camera_;
+  std::vector<ImageF> oriented_;  // kBins maps, indexed by line-direction bin
+  ImageF any_;                    // for points without a direction
+};
+
+}  // namespace raves

@@ -1,0 +1,187 @@
+#include "raves/calib/calibrate.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "raves/calib/lidar_edges.hpp"
+#include "raves/calib/refine_edges.hpp"
+#include "raves/calib/rotation_search.hpp"
+#include "raves/calib/uncertainty.hpp"
+#include "raves/features/edge_index.hpp"
+#include "raves/features/image_edges.hpp"
+
+namespace raves {
+
+namespace {
+
+class StageClock {
+ public:
+  explicit StageClock(CalibrationResult& result) : result_(result) {}
+  void lap(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    result_.stage_seconds[stage] = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  CalibrationResult& result_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+CalibrationResult failed(CalibrationResult result, std::string reason) {
+  result.ok = false;
+  result.failure_reason = std::move(reason);
+  return result;
+}
+
+PointCloud rangeFiltered(const PointCloud& cloud, double min_range, double max_range) {
+  std::vector<std::size_t> keep;
+  keep.reserve(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const float r = cloud.points[i].norm();
+    if (std::isfinite(r) && r >= min_range && r <= max_range) keep.push_back(i);
+  }
+  return cloud.select(keep);
+}
+
+// Every n-th point so that at most `max_points` remain (deterministic).
+EdgeCloud subsample(const EdgeCloud& edges, std::size_t max_points) {
+  if (edges.size() <= max_points) return edges;
+  EdgeCloud out;
+  const double stride = double(edges.size()) / max_points;
+  for (std::size_t k = 0; k < max_points; ++k) {
+    const std::size_t i = std::size_t(k * stride);
+    out.points.push_back(edges.points[i]);
+    out.directions.push_back(edges.directions[i]);
+  }
+  return out;
+}
+
+// Pixels per radian near the image centre, for choosing blur widths in angular terms.
+double pixelsPerRadian(const CameraModel& camera) {
+  const auto a = camera.project({0.0, 0.0, 1.0});
+  const auto b = camera.project({std::tan(0.01), 0.0, 1.0});
+  return (a && b) ? (*b - *a).norm() / 0.01 : camera.width() / 2.0;
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image, const CameraModel& camera,
+                            const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
+  CalibrationResult result;
+  StageClock clock(result);
+  auto progress = [&](const std::string& stage, double fraction) {
+    if (options.progress) options.progress(stage, fraction);
+  };
+
+  // 1. Pre-processing.
+  progress("preprocess", 0.0);
+  PointCloud cloud = input_cloud;
+  removeNonFinite(cloud);
+  cloud = rangeFiltered(cloud, options.min_range_m, options.max_range_m);
+  if (cloud.size() < 500) return failed(result, "too few valid points in the cloud (" + std::to_string(cloud.size()) + ")");
+  clock.lap("preprocess");
+
+  // 2. Features: LiDAR edges and image edges.
+  progress("features", 0.0);
+  const EdgeCloud lidar_edges = extractLidarEdges(cloud);
+  result.feature_counts["lidar_edge_points"] = int(lidar_edges.size());
+  if (lidar_edges.size() < 50)
+    return failed(result, "the cloud has almost no depth edges (" + std::to_string(lidar_edges.size()) +
+                              "): the scene gives nothing to align");
+  const ImageEdges image_edges = detectImageEdges(image);
+  result.feature_counts["image_edge_pixels"] = int(image_edges.pixels.size());
+  if (image_edges.pixels.size() < 200) return failed(result, "the image has almost no edges");
+  const EdgeIndex edge_index(image_edges);
+  clock.lap("features");
+
+  // 3. First estimate: coarse-to-fine rotation search scored by edge alignment.
+  progress("search", 0.0);
+  const double f = pixelsPerRadian(camera);
+  const double grid_step_deg = options.initial ? 4.0 : 6.0;
+  auto scorerFor = [&](double scale, double sigma_deg) {
+    return AlignmentScorer(image_edges, camera, scale, std::max(1.0, sigma_deg * kDegToRad * f * scale));
+  };
+  const double full = std::min(1.0, 1600.0 / camera.width());  // cap the finest map at 1600 px
+  const AlignmentScorer coarse = scorerFor(std::min(full, 320.0 / camera.width()), 0.6 * grid_step_deg);
+  const AlignmentScorer middle = scorerFor(std::min(full, 640.0 / camera.width()), 0.8);
+  const AlignmentScorer fine = scorerFor(full, 0.25);
+  const EdgeCloud search_edges = subsample(lidar_edges, 3000);
+  RotationSearchOptions search;
+  search.grid_step_deg = grid_step_deg;
+  if (options.initial) {
+    search.around = options.initial;
+    search.around_radius_deg = options.initial_radius_deg;
+  }
+  std::vector<RotationCandidate> candidates = searchRotations(search_edges, {&coarse, &middle, &fine}, search);
+  clock.lap("search");
+  if (candidates.empty()) return failed(result, "no rotation brings the LiDAR edges into the image");
+
+  // 4. Verify: refine the best candidates in 6 DoF and rank them by alignment after refinement.
+  progress("verify", 0.0);
+  const std::size_t verify_count = std::min<std::size_t>(candidates.size(), 6);
+  EdgeRefinementOptions refine;
+  refine.optimiser.distribution_weights = options.distribution_weights;
+  const std::vector<EdgeGroup> groups{{&lidar_edges, FeatureKind::DepthEdge}};
+  struct Verified {
+    OptimisationResult refined;
+    double score;
+  };
+  std::vector<Verified> verified;
+  for (std::size_t i = 0; i < verify_count; ++i) {
+    progress("verify", double(i) / verify_count);
+    const RotationCandidate polished = polishCandidate(search_edges, fine, candidates[i], 0.5, 0.125, true, 0.1);
+    OptimisationResult r = refineWithEdges(groups, {}, edge_index, camera, polished.T_camera_lidar, refine);
+    const double s = fine.score(search_edges, r.T_camera_lidar);
+    spdlog::debug("candidate {}: search score {:.4f}, verified score {:.4f}, {} features", i, candidates[i].score, s,
+                  r.active);
+    verified.push_back({std::move(r), s});
+  }
+  std::sort(verified.begin(), verified.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
+  clock.lap("verify");
+
+  const Verified& best = verified.front();
+  result.T_camera_lidar = best.refined.T_camera_lidar;
+  result.statistics["alignment_score"] = best.score;
+  double runner_up = 0.0;
+  for (std::size_t i = 1; i < verified.size(); ++i) {
+    const double angle = rotationAngleDeg(verified[i].refined.T_camera_lidar.rotation() *
+                                          best.refined.T_camera_lidar.rotation().transpose());
+    if (angle > 3.0) {
+      runner_up = verified[i].score;
+      break;
+    }
+  }
+  result.statistics["runner_up_score"] = runner_up;
+  result.statistics["residual_rms_px"] = best.refined.rms_px;
+  result.statistics["iterations"] = best.refined.iterations;
+  result.feature_counts["depth_edge"] = int(best.refined.active);
+
+  // 5. Uncertainty and warnings.
+  result.covariance = best.refined.covariance;
+  result.warnings = weakDirectionWarnings(best.refined.covariance);
+  if (diagnostics) {
+    diagnostics->T_initial = candidates.front().T_camera_lidar;
+    diagnostics->feature_pixels.clear();
+    for (const auto& l : best.refined.linearizations) diagnostics->feature_pixels.push_back(l.pixel);
+    diagnostics->feature_kinds = best.refined.kinds;
+    diagnostics->contributions = best.refined.analysis.contributions;
+    diagnostics->weights = best.refined.analysis.weights;
+  }
+
+  // 6. Honesty: an alignment that is not clearly better than chance, or than another distinct pose, is a failure.
+  constexpr double kMinScore = 0.05, kMinMargin = 1.15;
+  if (best.score < kMinScore)
+    return failed(result, "no candidate aligns the LiDAR edges with the image edges (best score " +
+                              std::to_string(best.score) + ")");
+  if (runner_up > 0 && best.score < kMinMargin * runner_up)
+    return failed(result, "two distinct poses align about equally well (scores " + std::to_string(best.score) +
+                              " and " + std::to_string(runner_up) + "): the scene is ambiguous");
+  result.ok = true;
+  return result;
+}
+
+}  // namespace raves

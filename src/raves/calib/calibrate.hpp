@@ -1,0 +1,41 @@
+#pragma once
+// The targetless calibration pipeline: pre-processing, a first estimate with no prior (or around a rough one),
+// multi-type feature refinement with distribution weights, uncertainty and an honest status.
+#include <Eigen/Geometry>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "raves/calib/factors.hpp"
+#include "raves/core/calibration_result.hpp"
+#include "raves/core/camera.hpp"
+#include "raves/core/image.hpp"
+#include "raves/core/point_cloud.hpp"
+
+namespace raves {
+
+struct CalibrationOptions {
+  /// A rough guess (e.g. from CAD); trusted to within `initial_radius_deg` and 1 m, no more.
+  std::optional<Eigen::Isometry3d> initial;
+  double initial_radius_deg = 25.0;
+  bool distribution_weights = true;  ///< off: the paper's ablation, every feature weighs the same
+  double min_range_m = 0.5;
+  double max_range_m = 120.0;
+  /// Reports progress of the long stages: (stage name, fraction done in [0, 1]).
+  std::function<void(const std::string&, double)> progress;
+};
+
+/// What the pipeline saw and did, for overlays and the contribution heat map.
+struct CalibrationDiagnostics {
+  Eigen::Isometry3d T_initial = Eigen::Isometry3d::Identity();  ///< the verified first estimate
+  std::vector<Eigen::Vector2d> feature_pixels;                   ///< final features, where they project
+  std::vector<FeatureKind> feature_kinds;
+  std::vector<Eigen::Matrix<double, 6, 1>> contributions;        ///< per feature, paper Eq. 7
+  std::vector<double> weights;
+};
+
+CalibrationResult calibrate(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
+                            const CalibrationOptions& options = {}, CalibrationDiagnostics* diagnostics = nullptr);
+
+}  // namespace raves
