@@ -14,7 +14,7 @@ namespace raves {
 
 struct CloudReadOptions {
   /// Field names of a raw float32 .bin, in file order: x, y, z, intensity, ring, time; "_" skips a float.
-  /// Empty: KITTI's x, y, z, intensity.
+  /// Empty: KITTI's x, y, z, intensity, or for files named *.pcd.bin nuScenes' x, y, z, intensity, ring.
   std::vector<std::string> bin_fields;
 };
 
@@ -26,7 +26,10 @@ struct CloudReadReport {
 };
 
 /// Reads by extension (.pcd, .ply, .bin). Intensity comes from intensity / reflectivity / i / remission,
-/// ring from ring / line / laser_id, time from t / time / timestamp / offset_time (converted to seconds).
+/// ring from ring / line / laser_id, time from t / time / timestamp / offset_time. Time units: integer-typed
+/// time fields (Livox offset_time, Ouster t) and floating values above 1e12 are nanoseconds, anything else
+/// seconds; absolute stamps (above 1e6 s) are made relative to the earliest point. Non-finite points are
+/// dropped and counted in the report. Missing, truncated or corrupt files throw InputError.
 PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options = {},
                           CloudReadReport* report = nullptr);
 
