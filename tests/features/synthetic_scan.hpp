@@ -148,6 +148,7 @@ inline BoxScene sparseBoxScene() {
   s.sensor = {0.0f, 0.0f, 1.0f};
   s.wall_x = 8.0f;
   s.wall_half_width = 6.0f;
+  s.wall_height = 4.0f;
   s.box_min = {3.0f, 0.4f, 0.0f};
   s.box_max = {4.0f, 1.6f, 1.2f};
   return s;

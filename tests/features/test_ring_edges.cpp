@@ -1,0 +1,125 @@
+// Ring-wise depth discontinuities and creases, and ring estimation, on synthetic spinning sweeps.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "raves/features/ring_edges.hpp"
+#include "raves/features/ring_estimation.hpp"
+#include "synthetic_scan.hpp"
+
+namespace raves {
+namespace {
+
+using test::Segment3;
+
+const float kCos10 = std::cos(10.0f * 3.14159265f / 180.0f);
+
+TEST(RingEdges, SilhouettesOfTheBoxInAVlp16Sweep) {
+  const auto scene = test::sparseBoxScene();
+  const PointCloud cloud = test::spinningScan(scene, test::vlp16Elevations(), 0.2f, 0.01f);
+  RingEdgeOptions options;
+  options.shadows = true;
+  const RingEdges edges = extractRingEdges(cloud, options);
+  EXPECT_EQ(edges.rings, 16);
+  EXPECT_FALSE(edges.rings_estimated);
+  // The box's right outline (x min, y max) against the wall, and the side face's back edge (x max, y min).
+  const Segment3 right = scene.boxEdge(2, 6), back = scene.boxEdge(1, 5);
+  int onRight = 0, onBack = 0, rightVertical = 0, far = 0;
+  for (const auto& e : edges.edges) {
+    if (e.kind != EdgeKind::DepthDiscontinuity) continue;
+    ASSERT_GE(e.source_index, 0);
+    EXPECT_EQ(e.point, cloud.points[std::size_t(e.source_index)]);
+    const float dr = right.distance(e.point), db = back.distance(e.point);
+    if (dr < 0.05f) {
+      ++onRight;
+      if (e.hasDirection() && std::abs(e.direction.dot(right.dir())) > kCos10) ++rightVertical;
+    } else if (db < 0.1f) {  // the side face is seen at a grazing angle: its last return falls short
+      ++onBack;
+    } else {
+      float d = 1e9f;
+      for (const auto& s : scene.trueEdges()) d = std::min(d, s.distance(e.point));
+      if (d > 0.1f) ++far;
+    }
+  }
+  EXPECT_GE(onRight, 8);  // ~10 rings cross the box's 1.2 m
+  EXPECT_GE(onBack, 6);
+  EXPECT_GE(rightVertical, onRight - 2);
+  EXPECT_LE(far, 4) << "discontinuities off the silhouettes";
+  // The far sides lie on the wall, behind.
+  ASSERT_FALSE(edges.shadows.empty());
+  EXPECT_EQ(edges.shadows.size(), edges.discontinuities);
+  for (const auto& s : edges.shadows) {
+    EXPECT_EQ(s.kind, EdgeKind::Shadow);
+    EXPECT_GT(s.point.norm(), 3.5f);  // behind the box front (about 3-3.4 m away)
+  }
+  // The front face bends into the visible side face along (x min, y min): creases there, few elsewhere.
+  const Segment3 crease = scene.boxEdge(0, 4);
+  int onCrease = 0, offCrease = 0;
+  for (const auto& e : edges.edges) {
+    if (e.kind != EdgeKind::NormalChange) continue;
+    if (crease.distance(e.point) < 0.08f) ++onCrease;
+    else ++offCrease;
+  }
+  EXPECT_GE(onCrease, 6);
+  EXPECT_LE(offCrease, 6);
+}
+
+TEST(RingEdges, WorksWithoutARingChannelAndOnShuffledPoints) {
+  const auto scene = test::sparseBoxScene();
+  PointCloud withRing = test::spinningScan(scene, test::vlp16Elevations(), 0.2f, 0.01f);
+  PointCloud noRing = withRing;
+  noRing.ring.clear();
+  const auto a = extractRingEdges(withRing), b = extractRingEdges(noRing);
+  EXPECT_TRUE(b.rings_estimated);
+  EXPECT_EQ(b.rings, 16);
+  // Rings from the scan order can misplace a point at the azimuth seam (behind the sensor): a few extra edges.
+  EXPECT_NEAR(double(b.edges.size()), double(a.edges.size()), 5.0);
+  // Shuffled: scan order is lost, elevation clustering must recover the rings.
+  std::vector<std::size_t> perm(noRing.size());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), std::mt19937(9));
+  const PointCloud shuffled = noRing.select(perm);
+  const auto c = extractRingEdges(shuffled);
+  EXPECT_EQ(c.rings, 16);
+  EXPECT_EQ(c.discontinuities, a.discontinuities);
+}
+
+TEST(RingEstimation, RecoversTheBeamsByScanOrderAndByElevation) {
+  const test::BoxScene scene;
+  const PointCloud cloud = test::spinningScan(scene, test::hdl64Elevations(), 0.17f, 0.01f, 3);
+  PointCloud bare = cloud;
+  bare.ring.clear();
+  const auto byOrder = estimateRings(bare);
+  EXPECT_EQ(byOrder.method, "scan order");
+  EXPECT_EQ(byOrder.count, 64);
+  RingEstimationOptions elevationOnly;
+  elevationOnly.try_scan_order = false;
+  const auto byElevation = estimateRings(bare, elevationOnly);
+  EXPECT_EQ(byElevation.method, "elevation clusters");
+  EXPECT_EQ(byElevation.count, 64);
+  // hdl64Elevations() runs from the top beam down; estimated rings count from the lowest up.
+  std::size_t agreeOrder = 0, agreeElevation = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    agreeOrder += byOrder.ring[i] == 63 - cloud.ring[i];
+    agreeElevation += byElevation.ring[i] == 63 - cloud.ring[i];
+  }
+  EXPECT_GT(agreeOrder, 0.99 * cloud.size());  // a seam point may go to the previous ring
+  EXPECT_GT(agreeElevation, 0.99 * cloud.size());
+  EXPECT_EQ(estimateRings(PointCloud{}).count, 0);
+}
+
+TEST(RingEdges, FlatFloorHasNoEdges) {
+  // A sensor 1.7 m over an endless floor: rings are circles, nothing jumps or bends.
+  test::BoxScene scene;
+  scene.sensor = {0, 0, 1.7f};
+  scene.box_min = scene.box_max = Eigen::Vector3f(100, 100, -5);  // out of the way
+  scene.wall_x = 1000.0f;
+  const PointCloud cloud = test::spinningScan(scene, test::vlp16Elevations(), 0.2f, 0.01f);
+  const auto edges = extractRingEdges(cloud);
+  EXPECT_LE(edges.edges.size(), 3u);
+}
+
+}  // namespace
+}  // namespace raves
