@@ -2,6 +2,7 @@
 #include <liblzf/lzf.h>
 
 #include <cstring>
+#include <limits>
 
 #include "raves/core/error.hpp"
 #include "raves/io/cloud_assembler.hpp"
@@ -60,8 +61,9 @@ PcdHeader parseHeader(const std::string& bytes, const std::string& src) {
     const std::vector<std::string_view> args(tokens.begin() + 1, tokens.end());
     auto single = [&](const char* what) {
       if (args.size() != 1) throw InputError(src, std::string("PCD header: ") + what + " needs one value");
-      const auto v = parseUnsigned(args[0], kMaxPoints);
+      const auto v = parseUnsigned(args[0], std::numeric_limits<unsigned long long>::max());
       if (!v) throw InputError(src, std::string("PCD header: bad ") + what + " '" + std::string(args[0]) + "'");
+      if (*v > kMaxPoints) throw InputError(src, std::string("PCD header: ") + what + " " + std::string(args[0]) + " is implausibly large");
       return *v;
     };
     if (key == "fields") names = args;

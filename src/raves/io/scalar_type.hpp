@@ -26,8 +26,22 @@ struct ScalarType {
     }
     return 0.0;
   }
+  /// Stores `v` at `p` in this type (integers are truncated; the writers pass in-range values).
+  void encode(double v, char* p) const {
+    switch (kind) {
+      case Float: return size == 4 ? store(float(v), p) : store(v, p);
+      case Unsigned:
+        return size == 1 ? store(std::uint8_t(v), p) : size == 2 ? store(std::uint16_t(v), p)
+             : size == 4 ? store(std::uint32_t(v), p) : store(std::uint64_t(v), p);
+      case Signed:
+        return size == 1 ? store(std::int8_t(v), p) : size == 2 ? store(std::int16_t(v), p)
+             : size == 4 ? store(std::int32_t(v), p) : store(std::int64_t(v), p);
+    }
+  }
 
  private:
+  template <typename T>
+  static void store(T v, char* p) { std::memcpy(p, &v, sizeof v); }
   template <typename T>
   static T load(const char* p) {
     T v;
