@@ -41,6 +41,10 @@ struct LidarImage {
 };
 
 /// Renders `cloud` through `camera` placed at `T_camera_lidar` (identity: a virtual camera at the LiDAR).
+/// A point is listed at every pixel of its splat where it is not occluded. A pixel's intensity is the mean over its
+/// listed points of the intensity brought to 0..1 (0..1, 0..255 and wider sensor ranges are recognised); a cloud
+/// without intensity is shaded by inverse range instead. Normalisation is over the pixels with points, before
+/// hole filling. Parallel, and deterministic: the result does not depend on the number of threads.
 LidarImage renderLidarImage(const PointCloud& cloud, const CameraModel& camera, const Eigen::Isometry3d& T_camera_lidar,
                             const LidarImageOptions& options = {});
 
