@@ -256,9 +256,14 @@ std::vector<EdgePoint3D> extractDepthEdges(const PointCloud& cloud, const DepthE
         pts.reserve(e - b);
         for (std::size_t i = b; i < e; ++i) pts.push_back(cloud.points[pairs[i].second]);
         std::mt19937 rng(std::uint32_t(o.seed ^ (key * 0x9E3779B97F4A7C15ull) ^ (key >> 29)));
+        const std::size_t voxelPoints = pts.size();
         const auto planes = fitPlanes(std::move(pts), threshold, minExtent, o, rng);
         outputs[g].planes = planes.size();
         if (planes.size() < 2) continue;
+        // Vegetation and clutter: planes that explain little of the voxel are chance alignments.
+        std::size_t explained = 0;
+        for (const auto& p : planes) explained += p.inliers.size();
+        if (double(explained) < o.min_explained_fraction * double(voxelPoints)) continue;
         const Eigen::Vector3i v = unpackKey(key);
         // Sample in the voxel grown by half the margin: an edge lying on a voxel face (walls and boxes are often
         // aligned with the grid) is then found by both neighbours instead of neither; de-duplication below

@@ -33,6 +33,10 @@ struct DepthEdgeOptions {
   /// Planes are extracted one after another, up to this many per voxel.
   int max_planes = 4;
   int ransac_iterations = 80;
+  /// The planes must together explain at least this fraction of the voxel's points. Foliage, grass and
+  /// clutter give voxels where a few chance planes explain half the points and their intersections are no
+  /// image edges (on KITTI most such edges fell in bushes); man-made corners are explained almost fully.
+  float min_explained_fraction = 0.8f;
   /// Two planes make an edge when the angle between them is within [min, max] degrees.
   float min_angle_deg = 30.0f;
   float max_angle_deg = 150.0f;
