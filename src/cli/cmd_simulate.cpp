@@ -1,14 +1,106 @@
-#include <stdexcept>
+// raves-calib simulate: a synthetic LiDAR + camera case with exact ground truth.
+#include <spdlog/spdlog.h>
+
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "commands.hpp"
+#include "raves/io/extrinsic_io.hpp"
+#include "raves/sim/case_writer.hpp"
+#include "raves/sim/simulation.hpp"
 
 namespace raves::cli {
+namespace {
 
-// Reserved: this subcommand's stage is being built; see the README's roadmap.
+struct SimulateArgs {
+  std::string scene = "outdoor", checkerboard_base = "indoor", lidar = "livox-avia", camera = "pinhole";
+  std::string motion = "static", out, extrinsic;
+  std::uint64_t seed = 0;
+  bool random_extrinsic = false, checkerboard = false, noise_free = false;
+  double min_overlap = 0.5, integration = 0.1, image_scale = 1.0;
+  int frames = 1, movers = 0, image_frame = -1, width = 0;
+};
+
+void run(const SimulateArgs& a) {
+  sim::SimulationOptions o;
+  if (a.scene == "checkerboard") {
+    o.scene = sim::parseSceneKind(a.checkerboard_base);
+    o.checkerboard = true;
+  } else {
+    o.scene = sim::parseSceneKind(a.scene);
+    o.checkerboard = a.checkerboard;
+  }
+  o.lidar = sim::parseLidarKind(a.lidar);
+  o.camera = sim::parseCameraKind(a.camera);
+  o.motion = sim::parseMotionKind(a.motion);
+  o.seed = a.seed;
+  if (!a.extrinsic.empty()) o.extrinsic = readExtrinsic(a.extrinsic);
+  o.random_extrinsic = a.random_extrinsic;
+  o.min_overlap = a.min_overlap;
+  o.frames = a.frames;
+  if (a.image_frame >= 0) o.image_frame = a.image_frame;
+  o.movers = a.movers;
+  o.integration_s = a.integration;
+  o.image_scale = a.image_scale;
+  if (a.width > 0) o.image_width = a.width;
+  if (a.noise_free) o.noiseFree();
+
+  const sim::SimulatedCase c = sim::simulate(o);
+  sim::writeSimulatedCase(c, a.out);
+  std::size_t points = 0;
+  for (const auto& cloud : c.clouds) points += cloud.size();
+  spdlog::info("simulated {} {} + {} + {}: {} frame(s), {} points, {}x{} image, overlap {:.2f} -> {}", sim::sceneKindName(o.scene),
+               o.checkerboard ? "with checkerboard" : "", sim::lidarKindName(o.lidar), sim::cameraKindName(o.camera),
+               c.clouds.size(), points, c.image.width, c.image.height, c.overlap, a.out);
+}
+
+}  // namespace
+
 void addSimulateCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("simulate", "(coming) simulate");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'simulate' is not available in this build yet"); });
+  auto args = std::make_shared<SimulateArgs>();
+  auto* cmd = app.add_subcommand("simulate", "Generate a synthetic LiDAR + camera case with exact ground truth");
+  cmd->footer(
+      "Writes cloud.pcd (cloud_000.pcd, ... for sequences), image.png, camera.yaml, ground_truth.json "
+      "({\"T_camera_lidar\": 4x4 row-major}) and manifest.json to --out. The same options and seed give the same bytes.");
+  cmd->add_option("--scene", args->scene, "indoor, outdoor, semi-structured or checkerboard (--checkerboard-base plus a board)")
+      ->capture_default_str();
+  cmd->add_option("--checkerboard-base", args->checkerboard_base, "Scene under --scene checkerboard")->capture_default_str();
+  cmd->add_flag("--checkerboard", args->checkerboard, "Add a calibration board in view to any scene");
+  cmd->add_option("--lidar", args->lidar, "livox-avia, vlp16, hdl64 or os1-128")->capture_default_str();
+  cmd->add_option("--camera", args->camera, "pinhole (1280x720), fullframe (6000x4000) or fisheye (1280x1024, 190 deg)")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Random seed: scene layout, mounting, noise")->capture_default_str();
+  cmd->add_option("--out", args->out, "Output directory (created)")->required();
+  auto* extrinsic = cmd->add_option("--extrinsic", args->extrinsic,
+                                    "T_camera_lidar from a file (e.g. {\"T_camera_lidar\": 4x4 row-major}); default: "
+                                    "camera looking along LiDAR x, a few cm away");
+  cmd->add_flag("--random-extrinsic", args->random_extrinsic,
+                "Any rotation in SO(3) and a translation up to 0.5 m, redrawn until the overlap reaches --min-overlap")
+      ->excludes(extrinsic);
+  cmd->add_option("--min-overlap", args->min_overlap,
+                  "Least fraction of imaged pixels whose direction the LiDAR's field of view covers (random mountings)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--frames", args->frames, "Number of sweeps (rosette: integration windows)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--motion", args->motion, "static, walk (~1.2 m/s) or drive (4-8 m/s) during the sequence")
+      ->capture_default_str();
+  cmd->add_option("--image-frame", args->image_frame, "Sweep taken with the image (default frames / 2)");
+  cmd->add_option("--movers", args->movers, "Number of people and cars moving through the view")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  cmd->add_option("--integration", args->integration, "Rosette LiDAR: seconds per frame (240k points/s)")
+      ->check(CLI::Range(0.001, 60.0))
+      ->capture_default_str();
+  cmd->add_option("--image-scale", args->image_scale, "Resize the camera (and its intrinsics) by this factor")
+      ->check(CLI::Range(0.01, 4.0))
+      ->capture_default_str();
+  cmd->add_option("--width", args->width, "Image width in pixels (wins over --image-scale; height follows)");
+  cmd->add_flag("--noise-free", args->noise_free,
+                "No sensor noise, vignetting, mixed points or random dropouts (for geometric checks)");
+  cmd->callback([args] { run(*args); });
 }
 
 }  // namespace raves::cli

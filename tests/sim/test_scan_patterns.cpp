@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "raves/core/transform.hpp"
@@ -57,15 +58,15 @@ TEST(ScanPatterns, SpinningSweepCoversTheFullCircleAtTheAzimuthResolution) {
 double rosetteCoverage(double seconds) {
   const LidarModel m = lidarModel(LidarKind::LivoxAvia);
   const auto shots = emissions(m, 0.0, seconds);
-  // Cells of 0.5 x 0.5 degrees inside the elliptic field of view.
+  // Cells of 0.25 x 0.25 degrees (about the beam footprint) inside the elliptic field of view.
   std::set<std::pair<int, int>> hit;
   for (const Emission& s : shots)
-    hit.insert({int(std::floor(std::atan2(s.direction.y(), s.direction.x()) * kRadToDeg * 2)),
-                int(std::floor(std::asin(s.direction.z()) * kRadToDeg * 2))});
+    hit.insert({int(std::floor(std::atan2(s.direction.y(), s.direction.x()) * kRadToDeg * 4)),
+                int(std::floor(std::asin(s.direction.z()) * kRadToDeg * 4))});
   int inside = 0;
-  for (int a = -70; a < 70; ++a)
-    for (int b = -77; b < 77; ++b) {
-      const double u = (a + 0.5) / 70.4, v = (b + 0.5) / 77.2;
+  for (int a = -141; a < 141; ++a)
+    for (int b = -155; b < 155; ++b) {
+      const double u = (a + 0.5) / 140.8, v = (b + 0.5) / 154.4;
       inside += u * u + v * v <= 1.0;
     }
   return double(hit.size()) / inside;
@@ -75,8 +76,9 @@ TEST(ScanPatterns, RosetteCoverageGrowsWithIntegrationTime) {
   const double c01 = rosetteCoverage(0.1), c05 = rosetteCoverage(0.5), c2 = rosetteCoverage(2.0);
   EXPECT_LT(c01, c05);
   EXPECT_LT(c05, c2);
-  EXPECT_LT(c01, 0.6);
-  EXPECT_GT(c2, 0.9);
+  std::printf("rosette coverage: %.3f after 0.1 s, %.3f after 0.5 s, %.3f after 2 s\n", c01, c05, c2);
+  EXPECT_LT(c01, 0.5);
+  EXPECT_GT(c2, 0.85);
 }
 
 TEST(ScanPatterns, RosetteStaysInsideItsFieldOfView) {

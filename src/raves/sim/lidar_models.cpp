@@ -99,7 +99,9 @@ std::vector<Emission> emissions(const LidarModel& m, double t_begin, double t_en
     std::vector<float> ce, se;
     for (double e : m.elevations_deg) ce.push_back(float(std::cos(e * kDegToRad))), se.push_back(float(std::sin(e * kDegToRad)));
     const double column_rate = m.columns_per_revolution * m.rotation_hz;
-    for (auto c = std::int64_t(std::ceil(t_begin * column_rate - 1e-9)); double(c) / column_rate < t_end; ++c) {
+    // Whole firings from index bounds, with a tolerance, so that sweeps [kT, (k+1)T) all get the same count.
+    const auto c_end = std::int64_t(std::ceil(t_end * column_rate - 1e-6));
+    for (auto c = std::int64_t(std::ceil(t_begin * column_rate - 1e-6)); c < c_end; ++c) {
       const double t = double(c) / column_rate;
       const auto in_revolution = ((c % m.columns_per_revolution) + m.columns_per_revolution) % m.columns_per_revolution;
       const double azimuth = std::numbers::pi - 2 * std::numbers::pi * double(in_revolution) / m.columns_per_revolution;
@@ -110,7 +112,8 @@ std::vector<Emission> emissions(const LidarModel& m, double t_begin, double t_en
   }
   const double rate = m.points_per_second;
   const double ax = m.half_fov_horizontal_deg * kDegToRad, ay = m.half_fov_vertical_deg * kDegToRad;
-  for (auto i = std::int64_t(std::ceil(t_begin * rate - 1e-9)); double(i) / rate < t_end; ++i) {
+  const auto i_end = std::int64_t(std::ceil(t_end * rate - 1e-6));
+  for (auto i = std::int64_t(std::ceil(t_begin * rate - 1e-6)); i < i_end; ++i) {
     const double t = double(i) / rate;
     const int beam = int(i % m.beams);
     // The six beams' patterns are turned by 30 degrees and phase-shifted against each other.

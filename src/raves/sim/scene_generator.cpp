@@ -108,8 +108,14 @@ class Builder {
     p.material = mat;
     s_.add(p, label);
   }
-  // A vertical picture on a wall: the quad's normal is `normal` (horizontal), its local y is up.
-  Eigen::Matrix3f wallFrame(V3 normal) { return frameWithZ(normal, V3::UnitZ()); }
+  // Upright things on walls: local z = `normal` (horizontal), local y up, local x along the wall.
+  static Eigen::Matrix3f wallFrame(V3 normal) {
+    Eigen::Matrix3f R;
+    R.col(2) = normal.normalized();
+    R.col(1) = V3::UnitZ();
+    R.col(0) = R.col(1).cross(R.col(2));
+    return R;
+  }
 
   // ---- compound objects ----
   void car(V3 ground_centre, float yaw, int body_mat) {

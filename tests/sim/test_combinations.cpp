@@ -1,0 +1,82 @@
+// Every scene x LiDAR x camera combination generates a sane case (tiny sizes to stay fast).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "raves/sim/simulation.hpp"
+
+namespace raves::sim {
+namespace {
+
+struct Combination {
+  SceneKind scene;
+  bool checkerboard;
+  LidarKind lidar;
+  CameraKind camera;
+};
+
+class AllCombinations : public ::testing::TestWithParam<Combination> {};
+
+TEST_P(AllCombinations, Generate) {
+  const Combination k = GetParam();
+  SimulationOptions o;
+  o.scene = k.scene;
+  o.checkerboard = k.checkerboard;
+  o.lidar = k.lidar;
+  o.camera = k.camera;
+  o.image_width = 96;
+  o.integration_s = 0.03;
+  o.seed = 11;
+  o.mixed_points = false;  // one ray per firing keeps the 48 cases quick
+  const SimulatedCase c = simulate(o);
+
+  ASSERT_EQ(c.clouds.size(), 1u);
+  const PointCloud& cloud = c.clouds[0];
+  cloud.checkConsistent();
+  EXPECT_GT(cloud.size(), 500u);
+  ASSERT_TRUE(cloud.hasIntensity() && cloud.hasRing() && cloud.hasTime());
+  const double sweep = c.lidar.spinning ? c.lidar.sweepSeconds() : o.integration_s;
+  std::set<int> rings;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const float r = cloud.points[i].norm();
+    ASSERT_GE(r, c.lidar.min_range - 0.2);
+    ASSERT_LE(r, c.lidar.max_range + 0.2);
+    ASSERT_GE(cloud.intensity[i], 0.0f);
+    ASSERT_LE(cloud.intensity[i], 255.0f);
+    ASSERT_LT(cloud.ring[i], c.lidar.beams);
+    ASSERT_GE(cloud.time[i], 0.0);
+    ASSERT_LT(cloud.time[i], sweep);
+    rings.insert(cloud.ring[i]);
+  }
+  EXPECT_GT(int(rings.size()), c.lidar.beams / 2);
+
+  EXPECT_EQ(c.image.width, 96);
+  EXPECT_EQ(c.image.channels, 3);
+  const auto [lo, hi] = std::minmax_element(c.image.data.begin(), c.image.data.end());
+  EXPECT_GT(int(*hi) - int(*lo), 60);  // a picture, not a flat field
+  EXPECT_EQ(c.checkerboard.has_value(), k.checkerboard);
+  EXPECT_TRUE(c.T_camera_lidar.matrix().allFinite());
+}
+
+std::vector<Combination> all() {
+  std::vector<Combination> out;
+  for (auto [scene, board] : {std::pair{SceneKind::Indoor, false}, {SceneKind::Outdoor, false},
+                              {SceneKind::SemiStructured, false}, {SceneKind::Indoor, true}})
+    for (LidarKind lidar : {LidarKind::LivoxAvia, LidarKind::Vlp16, LidarKind::Hdl64, LidarKind::Os1_128})
+      for (CameraKind camera : {CameraKind::Pinhole, CameraKind::Fullframe, CameraKind::Fisheye})
+        out.push_back({scene, board, lidar, camera});
+  return out;
+}
+
+std::string name(const ::testing::TestParamInfo<Combination>& info) {
+  std::string s = sceneKindName(info.param.scene) + (info.param.checkerboard ? "_board" : "") + "_" +
+                  lidarKindName(info.param.lidar) + "_" + cameraKindName(info.param.camera);
+  std::replace_if(s.begin(), s.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(Sim, AllCombinations, ::testing::ValuesIn(all()), name);
+
+}  // namespace
+}  // namespace raves::sim
