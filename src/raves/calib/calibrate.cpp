@@ -109,7 +109,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   const AlignmentScorer coarse = scorerFor(std::min(full, 320.0 / camera.width()), 0.6 * grid_step_deg);
   const AlignmentScorer middle = scorerFor(std::min(full, 640.0 / camera.width()), 0.8);
   const AlignmentScorer fine = scorerFor(full, 0.25);
-  const EdgeCloud search_edges = subsample(lidar_edges, 3000);
+  const EdgeCloud search_edges = subsample(lidar_edges, 1500);
   RotationSearchOptions search;
   search.grid_step_deg = grid_step_deg;
   if (options.initial) {
@@ -117,6 +117,10 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
     search.around_radius_deg = options.initial_radius_deg;
   }
   std::vector<RotationCandidate> candidates = searchRotations(search_edges, {&coarse, &middle, &fine}, search);
+  if (options.initial) {
+    // The guess itself competes too: the search may only replace it with something that verifies better.
+    candidates.insert(candidates.begin(), {*options.initial, fine.score(search_edges, *options.initial)});
+  }
   clock.lap("search");
   if (candidates.empty()) return failed(result, "no rotation brings the LiDAR edges into the image");
 
@@ -135,7 +139,9 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
     progress("verify", double(i) / verify_count);
     const RotationCandidate polished = polishCandidate(search_edges, fine, candidates[i], 0.5, 0.125, true, 0.1);
     OptimisationResult r = refineWithEdges(groups, {}, edge_index, camera, polished.T_camera_lidar, refine);
-    const double s = fine.score(search_edges, r.T_camera_lidar);
+    // Chance-corrected alignment of the edge points the camera sees: comparable across scenes and mountings.
+    const double visible = fine.visibleFraction(search_edges, r.T_camera_lidar);
+    const double s = visible > 0.02 ? fine.score(search_edges, r.T_camera_lidar) / visible : 0.0;
     spdlog::debug("candidate {}: search score {:.4f}, verified score {:.4f}, {} features", i, candidates[i].score, s,
                   r.active);
     verified.push_back({std::move(r), s});
@@ -173,7 +179,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   }
 
   // 6. Honesty: an alignment that is not clearly better than chance, or than another distinct pose, is a failure.
-  constexpr double kMinScore = 0.05, kMinMargin = 1.15;
+  constexpr double kMinScore = 0.1, kMinMargin = 1.15;
   if (best.score < kMinScore)
     return failed(result, "no candidate aligns the LiDAR edges with the image edges (best score " +
                               std::to_string(best.score) + ")");

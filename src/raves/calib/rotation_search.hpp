@@ -16,7 +16,7 @@ struct RotationCandidate {
 
 struct RotationSearchOptions {
   double grid_step_deg = 6.0;   ///< spacing of the coarse grid (optical-axis directions x roll angles)
-  int peaks = 24;               ///< distinct peaks kept from the coarse grid
+  int peaks = 16;               ///< distinct peaks kept from the coarse grid
   double min_peak_separation_deg = 12.0;
   /// Only rotations within this angle of `around` (when given); the translation of `around` is used throughout.
   std::optional<Eigen::Isometry3d> around;
