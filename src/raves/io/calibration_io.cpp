@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <limits>
+#include <type_traits>
 
 #include "raves/core/error.hpp"
 #include "raves/io/extrinsic_document.hpp"
@@ -81,8 +82,11 @@ void readMap(const nlohmann::json& j, const char* key, Map& out, const std::stri
   using Value = typename Map::mapped_type;
   for (const auto& [name, value] : j[key].items()) {
     if (value.is_null()) out[name] = std::numeric_limits<Value>::quiet_NaN();  // JSON writes NaN as null
-    else if (value.is_number()) out[name] = value.template get<Value>();
-    else throw InputError(src, std::string("'") + key + "." + name + "' must be a number");
+    else if (std::is_integral_v<Value> && value.is_number_integer() && value.template get<std::int64_t>() >= 0 &&
+             value.template get<std::int64_t>() <= std::numeric_limits<int>::max())
+      out[name] = Value(value.template get<std::int64_t>());
+    else if (!std::is_integral_v<Value> && value.is_number()) out[name] = value.template get<Value>();
+    else throw InputError(src, std::string("'") + key + "." + name + "' must be a " + (std::is_integral_v<Value> ? "count" : "number"));
   }
 }
 

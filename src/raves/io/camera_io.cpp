@@ -142,7 +142,18 @@ Intrinsics fromDocument(const nlohmann::json& j, const std::string& src) {
 
 // ---- OpenCV FileStorage YAML (%YAML:1.0, !!opencv-matrix), which only OpenCV itself parses ----
 
+/// OpenCV allocates rows x cols before it reads the data, so a corrupt size must be stopped first.
+void checkOpenCvMatrixSizes(const std::string& text, const std::string& src) {
+  for (const char* key : {"rows:", "cols:"})
+    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+      const std::string_view rest = io_detail::trim(std::string_view(text).substr(at + 5, 32));
+      const auto digits = rest.substr(0, std::min(rest.find_first_not_of("0123456789"), rest.size()));
+      if (!io_detail::parseUnsigned(digits, 64)) throw InputError(src, "implausible OpenCV matrix size");
+    }
+}
+
 Intrinsics fromOpenCvStorage(const std::string& text, const std::string& src) {
+  checkOpenCvMatrixSizes(text, src);
   Intrinsics in;
   try {
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);

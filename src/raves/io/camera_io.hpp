@@ -5,7 +5,9 @@
 //  - OpenCV FileStorage YAML (camera_matrix, distortion_coefficients, image_width / image_height);
 //  - plain JSON {"model": "pinhole"|"fisheye"|"equirectangular", "width", "height", "K": 3x3,
 //    "distortion_model": "radtan"|"equidistant"|"none", "D": [...]} (the form ../shared/data/cases.json uses);
-//  - KITTI object calibration text (K from P2; it has no image size, so the size must be given).
+//  - KITTI object calibration text (K from P2) and OpenCalib calib.txt (K, D): neither has an image size,
+//    so the size must be given.
+// Distortion models other than those above (and "none") are an InputError, as are non-positive focal lengths.
 #include <filesystem>
 #include <memory>
 #include <optional>

@@ -1,4 +1,5 @@
 // PLY reader: ascii and binary_little_endian; the vertex element feeds the cloud, other elements are skipped.
+#include <algorithm>
 #include <limits>
 
 #include "raves/core/error.hpp"
@@ -153,7 +154,11 @@ PointCloud readPly(const std::filesystem::path& path, CloudReadReport* report) {
       if (roles[f] == FieldRole::Time) integer_time = e.properties[f].type.isInteger();
     }
     CloudAssembler cloud(src, roles, integer_time);
-    cloud.reserve(e.count, body.remaining() + 1);  // every value takes at least one byte
+    // The smallest a vertex can be: its scalars (and list lengths) in binary, a digit and a space each in ascii.
+    std::size_t min_vertex_bytes = 0;
+    for (const auto& p : e.properties)
+      min_vertex_bytes += h.binary ? std::size_t(p.list_count ? p.list_count->size : p.type.size) : 2;
+    cloud.reserve(e.count, body.remaining() / std::max<std::size_t>(min_vertex_bytes, 1) + 1);
     std::array<double, kRoleCount> v{};
     for (std::size_t i = 0; i < e.count; ++i) {
       for (std::size_t f = 0; f < roles.size(); ++f) {
