@@ -1,9 +1,10 @@
 // Accuracy on simulated cases: for each seed, simulates a scene with a random mounting (any rotation), then
-// calibrates with no initial guess and with a guess 20 degrees and 0.5 m off, and prints a table and a summary.
-// Usage: accuracy_sim [FIRST_SEED] [COUNT] [--lidar livox-avia|vlp16|hdl64|os1-128]
+// calibrates with no initial guess and with a guess --offset away (default 20 degrees and 0.5 m), and prints a table and a summary.
+// Usage: accuracy_sim [FIRST_SEED] [COUNT] [--lidar livox-avia|vlp16|hdl64|os1-128] [--offset DEG METRES]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <string>
@@ -45,8 +46,14 @@ int main(int argc, char** argv) {
   const int first = argc > 1 ? std::atoi(argv[1]) : 1000;
   const int count = argc > 2 ? std::atoi(argv[2]) : 6;
   sim::LidarKind lidar = sim::LidarKind::LivoxAvia;
-  for (int i = 3; i + 1 < argc; ++i)
+  double offset_deg = 20.0, offset_m = 0.5;
+  for (int i = 3; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--lidar")) lidar = sim::parseLidarKind(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--offset") && i + 2 < argc) {
+      offset_deg = std::atof(argv[i + 1]);
+      offset_m = std::atof(argv[i + 2]);
+    }
+  }
   const sim::SceneKind scenes[] = {sim::SceneKind::Outdoor, sim::SceneKind::Indoor, sim::SceneKind::SemiStructured};
   std::vector<Row> noguess, guessed;
   std::printf("%-6s %-16s %-8s %9s %9s %7s %s\n", "seed", "scene", "mode", "rot_deg", "trans_cm", "time_s", "status");
@@ -59,14 +66,15 @@ int main(int argc, char** argv) {
     o.integration_s = lidar == sim::LidarKind::LivoxAvia ? 2.0 : 0.1;
     const sim::SimulatedCase c = sim::simulate(o);
     for (const bool with_initial : {false, true}) {
+      if (!with_initial && std::getenv("RAVES_SKIP_NOGUESS")) continue;
       CalibrationOptions options;
       if (with_initial) {
         std::mt19937 rng(seed);
         std::normal_distribution<double> n;
         const Eigen::Vector3d axis = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-        const Eigen::Vector3d shift = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized() * 0.5;
+        const Eigen::Vector3d shift = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized() * offset_m;
         Eigen::Isometry3d guess = c.T_camera_lidar;
-        guess.linear() = expSO3(axis * 20 * kDegToRad) * guess.rotation();
+        guess.linear() = expSO3(axis * offset_deg * kDegToRad) * guess.rotation();
         guess.translation() += shift;
         options.initial = guess;
       }
@@ -77,12 +85,12 @@ int main(int argc, char** argv) {
                     (r.T_camera_lidar.translation() - c.T_camera_lidar.translation()).norm(), r.ok};
       (with_initial ? guessed : noguess).push_back(row);
       std::printf("%-6d %-16s %-8s %9.3f %9.1f %7.1f %s\n", seed, sim::sceneKindName(o.scene).c_str(),
-                  with_initial ? "init20" : "noguess", row.rotation_deg, 100 * row.translation_m, seconds,
+                  with_initial ? "initial" : "noguess", row.rotation_deg, 100 * row.translation_m, seconds,
                   r.ok ? "ok" : ("failed: " + r.failure_reason).c_str());
       std::fflush(stdout);
     }
   }
   summarise("noguess", noguess);
-  summarise("init20", guessed);
+  summarise("initial", guessed);
   return 0;
 }

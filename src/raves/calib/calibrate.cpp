@@ -101,15 +101,17 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   // 3. First estimate: coarse-to-fine rotation search scored by edge alignment.
   progress("search", 0.0);
   const double f = pixelsPerRadian(camera);
-  const double grid_step_deg = options.initial ? 4.0 : 6.0;
+  // The alignment peak is only about two blur widths wide (measured on simulated scenes: coarser maps flatten
+  // it into the chance level), so the grid is scored on maps whose blur matches half its spacing.
+  const double grid_step_deg = options.initial ? 2.0 : 3.0;
   auto scorerFor = [&](double scale, double sigma_deg) {
     return AlignmentScorer(image_edges, camera, scale, std::max(1.0, sigma_deg * kDegToRad * f * scale));
   };
   const double full = std::min(1.0, 1600.0 / camera.width());  // cap the finest map at 1600 px
-  const AlignmentScorer coarse = scorerFor(std::min(full, 320.0 / camera.width()), 0.6 * grid_step_deg);
-  const AlignmentScorer middle = scorerFor(std::min(full, 640.0 / camera.width()), 0.8);
+  const AlignmentScorer coarse = scorerFor(std::min(full, 640.0 / camera.width()), 0.5 * grid_step_deg);
+  const AlignmentScorer middle = scorerFor(std::min(full, 960.0 / camera.width()), 0.6);
   const AlignmentScorer fine = scorerFor(full, 0.25);
-  const EdgeCloud search_edges = subsample(lidar_edges, 1500);
+  const EdgeCloud search_edges = subsample(lidar_edges, options.initial ? 1500 : 600);
   RotationSearchOptions search;
   search.grid_step_deg = grid_step_deg;
   if (options.initial) {
@@ -133,18 +135,20 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   struct Verified {
     OptimisationResult refined;
     double score;
+    double score_per_visible;
   };
   std::vector<Verified> verified;
   for (std::size_t i = 0; i < verify_count; ++i) {
     progress("verify", double(i) / verify_count);
     const RotationCandidate polished = polishCandidate(search_edges, fine, candidates[i], 0.5, 0.125, true, 0.1);
     OptimisationResult r = refineWithEdges(groups, {}, edge_index, camera, polished.T_camera_lidar, refine);
-    // Chance-corrected alignment of the edge points the camera sees: comparable across scenes and mountings.
+    // Ranked by alignment over all edge points, so that a pose showing a few lucky points does not win;
+    // judged (below) per visible point, which is comparable across scenes and mountings.
+    const double s = fine.score(search_edges, r.T_camera_lidar);
     const double visible = fine.visibleFraction(search_edges, r.T_camera_lidar);
-    const double s = visible > 0.02 ? fine.score(search_edges, r.T_camera_lidar) / visible : 0.0;
     spdlog::debug("candidate {}: search score {:.4f}, verified score {:.4f}, {} features", i, candidates[i].score, s,
                   r.active);
-    verified.push_back({std::move(r), s});
+    verified.push_back({std::move(r), s, visible > 0.02 ? s / visible : 0.0});
   }
   std::sort(verified.begin(), verified.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
   clock.lap("verify");
@@ -152,6 +156,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   const Verified& best = verified.front();
   result.T_camera_lidar = best.refined.T_camera_lidar;
   result.statistics["alignment_score"] = best.score;
+  result.statistics["alignment_per_visible_point"] = best.score_per_visible;
   double runner_up = 0.0;
   for (std::size_t i = 1; i < verified.size(); ++i) {
     const double angle = rotationAngleDeg(verified[i].refined.T_camera_lidar.rotation() *
@@ -180,9 +185,9 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
 
   // 6. Honesty: an alignment that is not clearly better than chance, or than another distinct pose, is a failure.
   constexpr double kMinScore = 0.1, kMinMargin = 1.15;
-  if (best.score < kMinScore)
-    return failed(result, "no candidate aligns the LiDAR edges with the image edges (best score " +
-                              std::to_string(best.score) + ")");
+  if (best.score_per_visible < kMinScore)
+    return failed(result, "no candidate aligns the LiDAR edges with the image edges (best alignment " +
+                              std::to_string(best.score_per_visible) + " per visible edge point)");
   if (runner_up > 0 && best.score < kMinMargin * runner_up)
     return failed(result, "two distinct poses align about equally well (scores " + std::to_string(best.score) +
                               " and " + std::to_string(runner_up) + "): the scene is ambiguous");

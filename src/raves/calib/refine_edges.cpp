@@ -21,7 +21,7 @@ OptimisationResult refineWithEdges(const std::vector<EdgeGroup>& groups, const F
     }
     if (factors.size() < 12) break;
     OptimiserOptions optimiser = options.optimiser;
-    optimiser.huber_px = std::max(1.0, association.radius_px / 3.0);
+    optimiser.huber_px = std::max(1.0, association.radius_px / 4.0);
     result = optimise(factors, camera, result.T_camera_lidar, optimiser);
   }
   return result;

@@ -16,8 +16,10 @@ struct EdgeGroup {
 };
 
 struct EdgeRefinementOptions {
-  /// Association radii (px at 1000 px image width; scaled with the image), one optimisation each.
-  std::vector<double> radii_px = {16.0, 8.0, 4.0, 3.0};
+  /// Association radii (px at 1000 px image width; scaled with the image), one optimisation each. Wide radii
+  /// gather wrong pairs that bias the result (measured: 0.4 deg from the truth at 16 px), so the schedule ends
+  /// with repeated narrow rounds.
+  std::vector<double> radii_px = {8.0, 4.0, 2.0, 2.0, 2.0};
   OptimiserOptions optimiser;
 };
 
