@@ -60,6 +60,18 @@ EdgeCloud subsample(const EdgeCloud& edges, std::size_t max_points) {
   return out;
 }
 
+// Two halves of the edges on different structures: 1 m cells in a 3D checkerboard pattern.
+std::pair<EdgeCloud, EdgeCloud> splitByStructure(const EdgeCloud& edges) {
+  std::pair<EdgeCloud, EdgeCloud> halves;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Eigen::Vector3i cell = edges.points[i].array().floor().cast<int>();
+    EdgeCloud& half = (cell.sum() & 1) ? halves.second : halves.first;
+    half.points.push_back(edges.points[i]);
+    half.directions.push_back(edges.directions[i]);
+  }
+  return halves;
+}
+
 // Pixels per radian near the image centre, for choosing blur widths in angular terms.
 double pixelsPerRadian(const CameraModel& camera) {
   const auto a = camera.project({0.0, 0.0, 1.0});
@@ -126,12 +138,14 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   clock.lap("search");
   if (candidates.empty()) return failed(result, "no rotation brings the LiDAR edges into the image");
 
-  // 4. Verify: refine the best candidates in 6 DoF and rank them by alignment after refinement.
+  // 4. Verify: refine the best candidates in 6 DoF on one half of the edges and rank them by the alignment of
+  // the other half. Refinement pulls any pose onto some edges; only a right pose also aligns edges it never saw.
   progress("verify", 0.0);
+  const auto [fit_edges, held_out] = splitByStructure(lidar_edges);
+  const EdgeCloud fit_sample = subsample(fit_edges, 1500), held_out_sample = subsample(held_out, 3000);
   const std::size_t verify_count = std::min<std::size_t>(candidates.size(), 6);
   EdgeRefinementOptions refine;
   refine.optimiser.distribution_weights = options.distribution_weights;
-  const std::vector<EdgeGroup> groups{{&lidar_edges, FeatureKind::DepthEdge}};
   struct Verified {
     OptimisationResult refined;
     double score;
@@ -140,20 +154,26 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   std::vector<Verified> verified;
   for (std::size_t i = 0; i < verify_count; ++i) {
     progress("verify", double(i) / verify_count);
-    const RotationCandidate polished = polishCandidate(search_edges, fine, candidates[i], 0.5, 0.125, true, 0.1);
-    OptimisationResult r = refineWithEdges(groups, {}, edge_index, camera, polished.T_camera_lidar, refine);
-    // Ranked by alignment over all edge points, so that a pose showing a few lucky points does not win;
+    const RotationCandidate polished = polishCandidate(fit_sample, fine, candidates[i], 0.5, 0.125, true, 0.1);
+    OptimisationResult r = refineWithEdges({{&fit_edges, FeatureKind::DepthEdge}}, {}, edge_index, camera,
+                                           polished.T_camera_lidar, refine);
+    // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win;
     // judged (below) per visible point, which is comparable across scenes and mountings.
-    const double s = fine.score(search_edges, r.T_camera_lidar);
-    const double visible = fine.visibleFraction(search_edges, r.T_camera_lidar);
-    spdlog::debug("candidate {}: search score {:.4f}, verified score {:.4f}, {} features", i, candidates[i].score, s,
+    // Scored on the middle maps: LiDAR edges scatter by about half a degree (range noise, mixed points), so the
+    // finest blur would see noise, not alignment.
+    const double s = middle.score(held_out_sample, r.T_camera_lidar);
+    const double visible = middle.visibleFraction(held_out_sample, r.T_camera_lidar);
+    spdlog::debug("candidate {}: search score {:.4f}, held-out score {:.4f}, {} features", i, candidates[i].score, s,
                   r.active);
     verified.push_back({std::move(r), s, visible > 0.02 ? s / visible : 0.0});
   }
   std::sort(verified.begin(), verified.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
   clock.lap("verify");
 
-  const Verified& best = verified.front();
+  Verified& best = verified.front();
+  // The final estimate uses every edge, from the verified pose.
+  best.refined = refineWithEdges({{&lidar_edges, FeatureKind::DepthEdge}}, {}, edge_index, camera,
+                                 best.refined.T_camera_lidar, refine);
   result.T_camera_lidar = best.refined.T_camera_lidar;
   result.statistics["alignment_score"] = best.score;
   result.statistics["alignment_per_visible_point"] = best.score_per_visible;
