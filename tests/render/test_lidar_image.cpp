@@ -169,8 +169,11 @@ TEST(LidarImage, NormalisationRanges) {
   double mean = 0;
   for (float v : equalised) mean += v / equalised.size();
   EXPECT_NEAR(mean, 0.5, 0.05);  // equalised values spread evenly, unlike the skewed input
-  for (std::size_t i = 1; i < none.size(); ++i)  // and keep the order of the raw values
-    if (none[i] > none[i - 1] + 1e-3f) EXPECT_GE(equalised[i], equalised[i - 1]);
+  for (std::size_t i = 1; i < none.size(); ++i) {  // and keep the order of the raw values
+    if (none[i] > none[i - 1] + 1e-3f) {
+      EXPECT_GE(equalised[i], equalised[i - 1]);
+    }
+  }
 }
 
 TEST(LidarImage, UnitIntensityIsKeptAndMissingIntensityShadesByDepth) {
