@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "raves/calib/lidar_edges.hpp"
 #include "raves/calib/refine_edges.hpp"
@@ -171,9 +172,19 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   clock.lap("verify");
 
   Verified& best = verified.front();
-  // The final estimate uses every edge, from the verified pose.
-  best.refined = refineWithEdges({{&lidar_edges, FeatureKind::DepthEdge}}, {}, edge_index, camera,
-                                 best.refined.T_camera_lidar, refine);
+  // The final estimate uses every edge, from the verified pose; a second refinement from a start half a degree
+  // and 3 cm away must reach the same answer, or the alignment has no single optimum to trust.
+  const std::vector<EdgeGroup> all_edges{{&lidar_edges, FeatureKind::DepthEdge}};
+  const Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
+  best.refined = refineWithEdges(all_edges, {}, edge_index, camera, verified_pose, refine);
+  const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
+  const OptimisationResult check =
+      refineWithEdges(all_edges, {}, edge_index, camera, perturbLeft(verified_pose, nudge), refine);
+  const double disagreement_deg =
+      rotationAngleDeg(check.T_camera_lidar.rotation() * best.refined.T_camera_lidar.rotation().transpose());
+  const double disagreement_m = (check.T_camera_lidar.translation() - best.refined.T_camera_lidar.translation()).norm();
+  result.statistics["restart_disagreement_deg"] = disagreement_deg;
+  result.statistics["restart_disagreement_m"] = disagreement_m;
   result.T_camera_lidar = best.refined.T_camera_lidar;
   result.statistics["alignment_score"] = best.score;
   result.statistics["alignment_per_visible_point"] = best.score_per_visible;
@@ -208,6 +219,13 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   if (best.score_per_visible < kMinScore)
     return failed(result, "no candidate aligns the LiDAR edges with the image edges (best alignment " +
                               std::to_string(best.score_per_visible) + " per visible edge point)");
+  if (disagreement_deg > 0.3 || disagreement_m > 0.03) {
+    char reason[200];
+    std::snprintf(reason, sizeof reason,
+                  "refinement does not settle: a restart 0.5 deg and 3 cm away ends %.2f deg and %.1f cm from it",
+                  disagreement_deg, 100 * disagreement_m);
+    return failed(result, reason);
+  }
   if (runner_up > 0 && best.score < kMinMargin * runner_up)
     return failed(result, "two distinct poses align about equally well (scores " + std::to_string(best.score) +
                               " and " + std::to_string(runner_up) + "): the scene is ambiguous");

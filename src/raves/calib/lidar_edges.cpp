@@ -10,9 +10,9 @@ namespace raves {
 
 namespace {
 
-// A spinning LiDAR sees all around; a solid-state one a cone. Ring edges only make sense for the former.
+// A spinning LiDAR sees all around; a solid-state one a cone. Ring edges only make sense for the former (a
+// ring channel alone does not tell: rosette scanners number their lines too).
 bool looksSpinning(const PointCloud& cloud) {
-  if (cloud.hasRing()) return true;
   constexpr int kSectors = 36;
   bool seen[kSectors] = {};
   for (std::size_t i = 0; i < cloud.size(); i += 17) {
@@ -37,8 +37,13 @@ void append(EdgeCloud& out, const std::vector<EdgePoint3D>& edges) {
 
 EdgeCloud extractLidarEdges(const PointCloud& cloud) {
   EdgeCloud edges;
-  append(edges, extractDepthEdges(cloud));
-  if (looksSpinning(cloud)) append(edges, extractRingEdges(cloud).edges);
+  const bool spinning = looksSpinning(cloud);
+  DepthEdgeOptions depth;
+  // Dense (solid-state, accumulated) clouds fill small voxels; large voxels then only add false creases on
+  // curved surfaces. Single spinning sweeps need them to gather enough points.
+  if (!spinning) depth.voxel_sizes = {0.5f, 1.0f};
+  append(edges, extractDepthEdges(cloud, depth));
+  if (spinning) append(edges, extractRingEdges(cloud).edges);
   return edges;
 }
 
