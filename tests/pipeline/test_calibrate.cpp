@@ -1,0 +1,61 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "raves/calib/calibrate.hpp"
+#include "raves/sim/simulation.hpp"
+
+using namespace raves;
+
+namespace {
+
+ImageU8 noiseImage(int w, int h) {
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<int> u(0, 255);
+  ImageU8 image(w, h, 3);
+  for (auto& v : image.data) v = std::uint8_t(u(rng));
+  return image;
+}
+
+}  // namespace
+
+TEST(Calibrate, TooFewPointsIsAFailureWithAReason) {
+  PointCloud cloud;
+  cloud.points = {Eigen::Vector3f(5, 0, 0), Eigen::Vector3f(6, 1, 0)};
+  const PinholeCamera camera(640, 480, 500, 500, 320, 240);
+  const CalibrationResult r = calibrate(cloud, noiseImage(640, 480), camera);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.failure_reason.find("too few"), std::string::npos) << r.failure_reason;
+}
+
+TEST(Calibrate, AFlatFeaturelessSceneIsReportedAsFailed) {
+  // A ground plane alone has no depth edges: nothing can fix the extrinsic, and the tool must say so.
+  PointCloud cloud;
+  for (float x = 2; x < 30; x += 0.1f)
+    for (float y = -15; y < 15; y += 0.1f) cloud.points.emplace_back(x, y, -1.5f);
+  const PinholeCamera camera(640, 480, 500, 500, 320, 240);
+  const CalibrationResult r = calibrate(cloud, noiseImage(640, 480), camera);
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.failure_reason.empty());
+}
+
+TEST(Calibrate, SimulatedStreetRotationFromARoughGuessAndAnHonestStatus) {
+  sim::SimulationOptions o;
+  o.seed = 7;
+  o.scene = sim::SceneKind::Outdoor;
+  o.integration_s = 2.0;
+  const sim::SimulatedCase c = sim::simulate(o);
+  CalibrationOptions options;
+  Eigen::Isometry3d guess = c.T_camera_lidar;
+  guess.linear() = expSO3(Eigen::Vector3d(1, -1, 0.5).normalized() * 2.0 * kDegToRad) * guess.rotation();
+  options.initial = guess;
+  const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera, options);
+  const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * c.T_camera_lidar.rotation().transpose());
+  const double translation_error = (r.T_camera_lidar.translation() - c.T_camera_lidar.translation()).norm();
+  EXPECT_LT(rotation_error, 0.5);  // measured 0.11 deg
+  // Whatever the status says must be true: "ok" only for a result within 1 degree and 10 cm.
+  if (r.ok) {
+    EXPECT_LT(rotation_error, 1.0);
+    EXPECT_LT(translation_error, 0.10);
+  }
+}
