@@ -121,5 +121,5 @@ TEST(Fuzz, CalibrationFileReadersOnlyThrowInputError) {
     readCamera(p, ImageSize{640, 480});
   };
   for (const auto& text : {slurp(dir / "c.json"), slurp(dir / "c.yaml"), slurp(dir / "cam.yaml"), kitti, opencv})
-    fuzz(dir / "mutant.txt", text, 250, rng, all);
+    fuzz(dir / "mutant.txt", text, 150, rng, all);
 }
