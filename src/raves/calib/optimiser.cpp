@@ -10,20 +10,26 @@ namespace raves {
 
 namespace {
 
+// The factors that project into the image, linearised, with their kind and their index in the factor set
+// (points first, then lines).
 struct Linearized {
   std::vector<Linearization> rows;
   std::vector<FeatureKind> kinds;
+  std::vector<std::size_t> factor_index;
 };
 
 Linearized linearizeAll(const FactorSet& factors, const CameraModel& camera, const Eigen::Isometry3d& T) {
   Linearized out;
   out.rows.reserve(factors.size());
+  std::size_t index = 0;
   auto add = [&](const auto& list) {
     for (const auto& f : list) {
       if (auto l = f.linearize(camera, T); l && camera.inImage(l->pixel)) {
         out.rows.push_back(*l);
         out.kinds.push_back(f.kind);
+        out.factor_index.push_back(index);
       }
+      ++index;
     }
   };
   add(factors.points);
@@ -99,31 +105,13 @@ OptimisationResult optimise(const FactorSet& factors, const CameraModel& camera,
   bool first = true;
   for (int it = 0; it < options.max_iterations; ++it) {
     // Re-linearise, recompute the distribution weights, and map them back to every factor for the cost test.
-    std::vector<double> by_factor(factors.size(), 0.0);
-    std::vector<Linearization> lin;
-    std::vector<double> weights;
-    {
-      std::size_t index = 0;
-      auto collect = [&](const auto& list) {
-        for (const auto& f : list) {
-          if (auto l = f.linearize(camera, T); l && camera.inImage(l->pixel)) {
-            lin.push_back(*l);
-            by_factor[index] = 1.0;
-          }
-          ++index;
-        }
-      };
-      collect(factors.points);
-      collect(factors.lines);
-    }
+    const Linearized linearized = linearizeAll(factors, camera, T);
+    const std::vector<Linearization>& lin = linearized.rows;
     if (lin.size() < 3) break;
-    if (options.distribution_weights) {
-      weights = analyseDistribution(lin).weights;
-    } else {
-      weights.assign(lin.size(), 1.0);
-    }
-    for (std::size_t f = 0, k = 0; f < by_factor.size(); ++f)
-      if (by_factor[f] > 0) by_factor[f] = weights[k++];
+    const std::vector<double> weights =
+        options.distribution_weights ? analyseDistribution(lin).weights : std::vector<double>(lin.size(), 1.0);
+    std::vector<double> by_factor(factors.size(), 0.0);
+    for (std::size_t k = 0; k < lin.size(); ++k) by_factor[linearized.factor_index[k]] = weights[k];
 
     const Normal n = accumulate(lin, weights, options.huber_px);
     const double current = costAt(factors, camera, T, by_factor, options.huber_px);
