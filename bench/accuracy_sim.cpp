@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
   }
   const sim::SceneKind scenes[] = {sim::SceneKind::Outdoor, sim::SceneKind::Indoor, sim::SceneKind::SemiStructured};
   std::vector<Row> noguess, guessed;
-  std::printf("%-6s %-16s %-8s %9s %9s %7s %6s %6s %s\n", "seed", "scene", "mode", "rot_deg", "trans_cm", "time_s",
-              "align", "sd_cm", "status");
+  std::printf("%-6s %-16s %-8s %9s %9s %7s %6s %6s %6s %s\n", "seed", "scene", "mode", "rot_deg", "trans_cm", "time_s",
+              "align", "peak", "sd_cm", "status");
   for (int seed = first; seed < first + count; ++seed) {
     sim::SimulationOptions o;
     o.seed = seed;
@@ -86,9 +86,10 @@ int main(int argc, char** argv) {
                     (r.T_camera_lidar.translation() - c.T_camera_lidar.translation()).norm(), r.ok};
       (with_initial ? guessed : noguess).push_back(row);
       const auto sd = r.standardDeviations();
-      std::printf("%-6d %-16s %-8s %9.3f %9.1f %7.1f %6.3f %6.1f %s\n", seed, sim::sceneKindName(o.scene).c_str(),
+      std::printf("%-6d %-16s %-8s %9.3f %9.1f %7.1f %6.3f %6.2f %6.1f %s\n", seed, sim::sceneKindName(o.scene).c_str(),
                   with_initial ? "initial" : "noguess", row.rotation_deg, 100 * row.translation_m, seconds,
                   r.statistics.count("alignment_per_visible_point") ? r.statistics.at("alignment_per_visible_point") : 0.0,
+                  r.statistics.count("peak_contrast") ? r.statistics.at("peak_contrast") : 0.0,
                   sd ? 100 * sd->tail<3>().maxCoeff() : 0.0,
                   r.ok ? "ok" : ("failed: " + r.failure_reason).c_str());
       std::fflush(stdout);

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "raves/core/opencv_bridge.hpp"
+#include "raves/core/transform.hpp"
 #include "raves/features/image_edges.hpp"
 
 namespace raves {
@@ -86,6 +87,22 @@ double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T
     sum += oriented_[std::min(kBins - 1, int(pos))].at(x, y);
   }
   return sum / double(edges.size());
+}
+
+double AlignmentScorer::peakContrast(const EdgeCloud& edges, const Eigen::Isometry3d& T, double offset_deg) const {
+  const double at = score(edges, T);
+  if (!(at > 0)) return 0.0;
+  double around = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::Vector3d axis = (k % 2 ? -1.0 : 1.0) * Eigen::Vector3d::Unit(k / 2);
+    // Rotated about the camera centre, as a rotation error would be.
+    const Eigen::Matrix3d dR = expSO3(axis * offset_deg * kDegToRad);
+    Eigen::Isometry3d moved = T;
+    moved.linear() = dR * T.linear();
+    moved.translation() = dR * T.translation();
+    around += score(edges, moved) / 6.0;
+  }
+  return (at - around) / at;
 }
 
 double AlignmentScorer::visibleFraction(const EdgeCloud& edges, const Eigen::Isometry3d& T) const {

@@ -28,6 +28,10 @@ class AlignmentScorer {
 
   /// Mean chance-corrected proximity over all edge points (points out of view count zero), in [-1, 1].
   double score(const EdgeCloud& edges, const Eigen::Isometry3d& T_camera_lidar) const;
+  /// How sharply the score peaks at T: the score at T less the mean score at rotations `offset_deg` away
+  /// (about each camera axis, both ways), over the score at T. Near 1 for a true alignment, which is lost a
+  /// degree away; near 0 for a pose that only sits on texture, where any nearby pose scores as well.
+  double peakContrast(const EdgeCloud& edges, const Eigen::Isometry3d& T_camera_lidar, double offset_deg = 1.0) const;
   /// Fraction of the edge points that project into the image.
   double visibleFraction(const EdgeCloud& edges, const Eigen::Isometry3d& T_camera_lidar) const;
 

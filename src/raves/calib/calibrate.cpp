@@ -7,12 +7,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "raves/calib/edge_pyramid.hpp"
 #include "raves/calib/lidar_edges.hpp"
 #include "raves/calib/refine_edges.hpp"
 #include "raves/calib/rotation_search.hpp"
 #include "raves/calib/uncertainty.hpp"
-#include "raves/features/edge_index.hpp"
-#include "raves/features/image_edges.hpp"
 
 namespace raves {
 
@@ -100,15 +99,17 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
 
   // 2. Features: LiDAR edges and image edges.
   progress("features", 0.0);
-  const EdgeCloud lidar_edges = extractLidarEdges(cloud);
-  result.feature_counts["lidar_edge_points"] = int(lidar_edges.size());
+  const LidarEdges edges_by_kind = extractLidarEdges(cloud);
+  const EdgeCloud lidar_edges = edges_by_kind.all();
+  result.feature_counts["lidar_depth_edge_points"] = int(edges_by_kind.depth.size());
+  result.feature_counts["lidar_intensity_edge_points"] = int(edges_by_kind.intensity.size());
   if (lidar_edges.size() < 50)
     return failed(result, "the cloud has almost no depth edges (" + std::to_string(lidar_edges.size()) +
                               "): the scene gives nothing to align");
-  const ImageEdges image_edges = detectImageEdges(image);
+  const EdgePyramid pyramid(image, camera);
+  const ImageEdges& image_edges = pyramid.finest().edges;
   result.feature_counts["image_edge_pixels"] = int(image_edges.pixels.size());
   if (image_edges.pixels.size() < 200) return failed(result, "the image has almost no edges");
-  const EdgeIndex edge_index(image_edges);
   clock.lap("features");
 
   // 3. First estimate: coarse-to-fine rotation search scored by edge alignment.
@@ -142,8 +143,11 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   // 4. Verify: refine the best candidates in 6 DoF on one half of the edges and rank them by the alignment of
   // the other half. Refinement pulls any pose onto some edges; only a right pose also aligns edges it never saw.
   progress("verify", 0.0);
-  const auto [fit_edges, held_out] = splitByStructure(lidar_edges);
-  const EdgeCloud fit_sample = subsample(fit_edges, 1500), held_out_sample = subsample(held_out, 3000);
+  const auto [fit_depth, held_out_depth] = splitByStructure(edges_by_kind.depth);
+  const auto [fit_intensity, held_out_intensity] = splitByStructure(edges_by_kind.intensity);
+  const std::vector<EdgeGroup> fit_groups{{&fit_depth, FeatureKind::DepthEdge},
+                                          {&fit_intensity, FeatureKind::IntensityLine}};
+  const EdgeCloud held_out_sample = subsample(LidarEdges{held_out_depth, held_out_intensity}.all(), 3000);
   const std::size_t verify_count = std::min<std::size_t>(candidates.size(), 6);
   EdgeRefinementOptions refine;
   refine.optimiser.distribution_weights = options.distribution_weights;
@@ -155,9 +159,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   std::vector<Verified> verified;
   for (std::size_t i = 0; i < verify_count; ++i) {
     progress("verify", double(i) / verify_count);
-    const RotationCandidate polished = polishCandidate(fit_sample, fine, candidates[i], 0.5, 0.125, true, 0.1);
-    OptimisationResult r = refineWithEdges({{&fit_edges, FeatureKind::DepthEdge}}, {}, edge_index, camera,
-                                           polished.T_camera_lidar, refine);
+    OptimisationResult r = refineWithEdges(fit_groups, {}, pyramid, candidates[i].T_camera_lidar, refine);
     // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win;
     // judged (below) per visible point, which is comparable across scenes and mountings.
     // Scored on the middle maps: LiDAR edges scatter by about half a degree (range noise, mixed points), so the
@@ -174,12 +176,13 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   Verified& best = verified.front();
   // The final estimate uses every edge, from the verified pose; a second refinement from a start half a degree
   // and 3 cm away must reach the same answer, or the alignment has no single optimum to trust.
-  const std::vector<EdgeGroup> all_edges{{&lidar_edges, FeatureKind::DepthEdge}};
+  const std::vector<EdgeGroup> all_edges{{&edges_by_kind.depth, FeatureKind::DepthEdge},
+                                         {&edges_by_kind.intensity, FeatureKind::IntensityLine}};
   const Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
-  best.refined = refineWithEdges(all_edges, {}, edge_index, camera, verified_pose, refine);
+  best.refined = refineWithEdges(all_edges, {}, pyramid, verified_pose, refine);
   const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
   const OptimisationResult check =
-      refineWithEdges(all_edges, {}, edge_index, camera, perturbLeft(verified_pose, nudge), refine);
+      refineWithEdges(all_edges, {}, pyramid, perturbLeft(verified_pose, nudge), refine);
   const double disagreement_deg =
       rotationAngleDeg(check.T_camera_lidar.rotation() * best.refined.T_camera_lidar.rotation().transpose());
   const double disagreement_m = (check.T_camera_lidar.translation() - best.refined.T_camera_lidar.translation()).norm();
@@ -198,9 +201,10 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
     }
   }
   result.statistics["runner_up_score"] = runner_up;
+  result.statistics["peak_contrast"] = fine.peakContrast(held_out_sample, best.refined.T_camera_lidar);
   result.statistics["residual_rms_px"] = best.refined.rms_px;
   result.statistics["iterations"] = best.refined.iterations;
-  result.feature_counts["depth_edge"] = int(best.refined.active);
+  for (const FeatureKind kind : best.refined.kinds) ++result.feature_counts[featureKindName(kind)];
 
   // 5. Uncertainty and warnings.
   result.covariance = best.refined.covariance;

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "raves/features/depth_edges.hpp"
+#include "raves/features/intensity_edges.hpp"
 #include "raves/features/ring_edges.hpp"
 
 namespace raves {
@@ -35,15 +36,24 @@ void append(EdgeCloud& out, const std::vector<EdgePoint3D>& edges) {
 
 }  // namespace
 
-EdgeCloud extractLidarEdges(const PointCloud& cloud) {
-  EdgeCloud edges;
+EdgeCloud LidarEdges::all() const {
+  EdgeCloud out = depth;
+  out.points.insert(out.points.end(), intensity.points.begin(), intensity.points.end());
+  out.directions.insert(out.directions.end(), intensity.directions.begin(), intensity.directions.end());
+  return out;
+}
+
+LidarEdges extractLidarEdges(const PointCloud& cloud) {
+  LidarEdges edges;
   const bool spinning = looksSpinning(cloud);
   DepthEdgeOptions depth;
   // Dense (solid-state, accumulated) clouds fill small voxels; large voxels then only add false creases on
   // curved surfaces. Single spinning sweeps need them to gather enough points.
   if (!spinning) depth.voxel_sizes = {0.5f, 1.0f};
-  append(edges, extractDepthEdges(cloud, depth));
-  if (spinning) append(edges, extractRingEdges(cloud).edges);
+  append(edges.depth, extractDepthEdges(cloud, depth));
+  // A single spinning sweep renders as stripes of rings, whose edges are scan lines, not texture.
+  if (spinning) append(edges.depth, extractRingEdges(cloud).edges);
+  else append(edges.intensity, extractIntensityEdges(cloud));
   return edges;
 }
 

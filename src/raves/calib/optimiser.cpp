@@ -124,9 +124,21 @@ OptimisationResult optimise(const FactorSet& factors, const CameraModel& camera,
     for (int attempt = 0; attempt < 10 && !improved; ++attempt) {
       Matrix6d A = n.H;
       A.diagonal() += lambda * n.H.diagonal().cwiseMax(1e-9);
-      step = -A.ldlt().solve(n.b);
-      if (!step.allFinite()) break;
-      const Eigen::Isometry3d candidate = perturbLeft(T, step);
+      Eigen::Isometry3d candidate;
+      if (options.rotation_only) {
+        // Rotating about the camera centre: the translation part of the left perturbation follows the rotation.
+        step.setZero();
+        step.head<3>() = -A.topLeftCorner<3, 3>().ldlt().solve(n.b.head<3>());
+        if (!step.allFinite()) break;
+        const Eigen::Matrix3d dR = expSO3(step.head<3>());
+        candidate = T;
+        candidate.linear() = dR * T.linear();
+        candidate.translation() = dR * T.translation();
+      } else {
+        step = -A.ldlt().solve(n.b);
+        if (!step.allFinite()) break;
+        candidate = perturbLeft(T, step);
+      }
       if (costAt(factors, camera, candidate, by_factor, options.huber_px) < current) {
         T = candidate;
         lambda = std::max(lambda / 10, 1e-9);

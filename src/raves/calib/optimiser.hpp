@@ -20,6 +20,7 @@ struct OptimiserOptions {
   double huber_px = 2.0;              ///< residuals beyond this many pixels are down-weighted linearly
   bool distribution_weights = true;   ///< off: every feature weighs 1 (the paper's ablation)
   double step_tolerance = 1e-9;       ///< stop when the update is this small (radians / metres)
+  bool rotation_only = false;         ///< hold the translation (of the camera centre) fixed
 };
 
 struct OptimisationResult {

@@ -1,28 +1,70 @@
 #include "raves/calib/refine_edges.hpp"
 
+#include <algorithm>
+
 #include "raves/calib/edge_association.hpp"
-#include "raves/features/edge_index.hpp"
+#include "raves/calib/edge_pyramid.hpp"
+#include "raves/core/transform.hpp"
 
 namespace raves {
 
+namespace {
+
+// One round: associate every group at `level` within `radius_px` (level pixels) and optimise from `start`.
+// Returns nothing when too few pairs are found to constrain six degrees of freedom.
+std::optional<OptimisationResult> refineRound(const std::vector<EdgeGroup>& groups, const FactorSet& extra,
+                                              const EdgeLevel& level, const Eigen::Isometry3d& start,
+                                              double radius_px, const OptimiserOptions& base) {
+  FactorSet factors = extra;
+  AssociationOptions association;
+  association.radius_px = float(radius_px);
+  for (const auto& g : groups) {
+    auto lines = associateEdges(*g.edges, g.kind, level.index, *level.camera, start, association);
+    factors.lines.insert(factors.lines.end(), lines.begin(), lines.end());
+  }
+  if (factors.size() < 12) return std::nullopt;
+  OptimiserOptions optimiser = base;
+  optimiser.huber_px = std::max(1.0, radius_px / 4.0);
+  return optimise(factors, *level.camera, start, optimiser);
+}
+
+Eigen::Vector3d cameraCentre(const Eigen::Isometry3d& T_camera_lidar) { return T_camera_lidar.inverse().translation(); }
+
+}  // namespace
+
 OptimisationResult refineWithEdges(const std::vector<EdgeGroup>& groups, const FactorSet& extra,
-                                   const EdgeIndex& image_edges, const CameraModel& camera,
-                                   const Eigen::Isometry3d& initial, const EdgeRefinementOptions& options) {
-  const double scale = camera.width() / 1000.0;
+                                   const EdgePyramid& pyramid, const Eigen::Isometry3d& initial,
+                                   const EdgeRefinementOptions& options) {
   OptimisationResult result;
   result.T_camera_lidar = initial;
-  for (double radius : options.radii_px) {
-    FactorSet factors = extra;
-    AssociationOptions association;
-    association.radius_px = float(std::max(2.0, radius * scale));
-    for (const auto& g : groups) {
-      auto lines = associateEdges(*g.edges, g.kind, image_edges, camera, result.T_camera_lidar, association);
-      factors.lines.insert(factors.lines.end(), lines.begin(), lines.end());
+  const Eigen::Vector3d start_centre = cameraCentre(initial);
+  auto withinReach = [&](const OptimisationResult& r) {
+    return (cameraCentre(r.T_camera_lidar) - start_centre).norm() <= options.max_centre_shift_m;
+  };
+  for (int l = std::min(options.start_level, pyramid.levels() - 1); l >= 1; --l) {
+    const EdgeLevel& level = pyramid.level(l);
+    const double radius = std::max(3.0, options.coarse_radius_fraction * level.camera->width());
+    // Re-associate until the pose settles: a large offset is walked off over several rounds, and the last
+    // round, at half the radius, drops the pairs the wide radius gathered by chance.
+    for (int k = 0; k < options.coarse_rounds; ++k) {
+      const bool last = k + 1 == options.coarse_rounds;
+      const Eigen::Isometry3d before = result.T_camera_lidar;
+      // Point factors are in full-resolution pixels: they join at the finest level only.
+      OptimiserOptions coarse = options.optimiser;
+      coarse.rotation_only = options.coarse_rotation_only;
+      auto round = refineRound(groups, {}, level, before, std::max(2.0, last ? radius / 2 : radius), coarse);
+      if (round && withinReach(*round)) result.T_camera_lidar = round->T_camera_lidar;
+      if (last) break;
+      const Eigen::Isometry3d change = result.T_camera_lidar * before.inverse();
+      if (rotationAngleDeg(change.rotation()) < 0.01 && change.translation().norm() < 1e-3) k = options.coarse_rounds - 2;
     }
-    if (factors.size() < 12) break;
-    OptimiserOptions optimiser = options.optimiser;
-    optimiser.huber_px = std::max(1.0, association.radius_px / 4.0);
-    result = optimise(factors, camera, result.T_camera_lidar, optimiser);
+  }
+  const EdgeLevel& finest = pyramid.finest();
+  const double scale = finest.camera->width() / 1000.0;
+  for (const double r : options.fine_radii_px) {
+    auto round = refineRound(groups, extra, finest, result.T_camera_lidar, std::max(2.0, r * scale), options.optimiser);
+    if (!round || !withinReach(*round)) break;
+    result = std::move(*round);
   }
   return result;
 }

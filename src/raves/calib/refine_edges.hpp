@@ -1,5 +1,6 @@
 #pragma once
-// Point-to-line refinement over LiDAR edges: associate, optimise, re-associate with a shrinking radius.
+// Point-to-line refinement over LiDAR edges, coarse to fine: at each level of the image's edge pyramid,
+// associate, optimise, re-associate; the coarse levels give a basin of degrees, the finest the precision.
 #include <vector>
 
 #include "raves/calib/alignment_score.hpp"
@@ -7,7 +8,7 @@
 
 namespace raves {
 
-class EdgeIndex;
+class EdgePyramid;
 
 /// One group of 3D edge points and the feature type its factors carry.
 struct EdgeGroup {
@@ -16,16 +17,29 @@ struct EdgeGroup {
 };
 
 struct EdgeRefinementOptions {
-  /// Association radii (px at 1000 px image width; scaled with the image), one optimisation each. Wide radii
-  /// gather wrong pairs that bias the result (measured: 0.4 deg from the truth at 16 px), so the schedule ends
-  /// with repeated narrow rounds.
-  std::vector<double> radii_px = {8.0, 4.0, 2.0, 2.0, 2.0};
+  /// Association radius at the coarser levels, as a fraction of the level's width (at least 3 px).
+  double coarse_radius_fraction = 0.015;
+  /// Rounds of association and optimisation per coarser level, at most (fewer once the pose settles); the last
+  /// at half the radius. Several are needed to walk off a start 4 degrees and 20 cm away (measured).
+  int coarse_rounds = 6;
+  /// Coarse levels hold the camera centre: their few pixels cannot see the parallax that fixes the translation,
+  /// and wrong pairs walk it off by decimetres from the truth (measured).
+  bool coarse_rotation_only = true;
+  /// The coarsest level to start from (clamped to the pyramid); 0 refines at full resolution only.
+  int start_level = 99;
+  /// Radii at full resolution (px at 1000 px image width, scaled with the image). Wide radii gather wrong pairs
+  /// that bias the result, so the schedule ends with repeated narrow rounds.
+  std::vector<double> fine_radii_px = {4.0, 2.0, 2.0, 2.0};
+  /// Rounds that would move the camera centre farther than this from where `initial` puts it are rejected:
+  /// wrong associations can otherwise walk the translation off by metres, where nothing holds it.
+  double max_centre_shift_m = 1.0;
   OptimiserOptions optimiser;
 };
 
-/// Refines T from `initial`; `extra` (e.g. matched intensity points) joins every round unchanged.
+/// Refines T from `initial`; `extra` (e.g. matched intensity points, in full-resolution pixels) joins the
+/// full-resolution rounds unchanged.
 OptimisationResult refineWithEdges(const std::vector<EdgeGroup>& groups, const FactorSet& extra,
-                                   const EdgeIndex& image_edges, const CameraModel& camera,
-                                   const Eigen::Isometry3d& initial, const EdgeRefinementOptions& options);
+                                   const EdgePyramid& pyramid, const Eigen::Isometry3d& initial,
+                                   const EdgeRefinementOptions& options);
 
 }  // namespace raves

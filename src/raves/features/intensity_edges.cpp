@@ -1,0 +1,134 @@
+#include "raves/features/intensity_edges.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "raves/core/transform.hpp"
+#include "raves/features/image_edges.hpp"
+#include "raves/render/lidar_image.hpp"
+#include "raves/render/virtual_camera.hpp"
+
+namespace raves {
+
+namespace {
+
+// Where the cloud lies as seen from the origin: its mean direction, how far points spread from it, and the mean
+// angular spacing between neighbouring points (from the solid angle its directions cover in 1-degree cells).
+struct AngularExtent {
+  Eigen::Vector3d mean_direction = Eigen::Vector3d::UnitX();
+  double mean_resultant = 0.0;  ///< |mean of the unit directions|: near 1 for a narrow cone, near 0 all around
+  double spread_deg = 0.0;      ///< 97th percentile of the angle from the mean direction
+  double spacing_deg = 0.0;
+};
+
+AngularExtent angularExtent(const PointCloud& cloud) {
+  AngularExtent e;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::vector<char> covered(360 * 180, 0);
+  std::size_t valid = 0;
+  for (const auto& p : cloud.points) {
+    const double r = p.norm();
+    if (!(r > 0)) continue;
+    const Eigen::Vector3d u = p.cast<double>() / r;
+    sum += u;
+    ++valid;
+    const int az = std::clamp(int((std::atan2(u.y(), u.x()) + std::numbers::pi) / kDegToRad), 0, 359);
+    const int el = std::clamp(int((std::asin(std::clamp(u.z(), -1.0, 1.0)) + std::numbers::pi / 2) / kDegToRad), 0, 179);
+    covered[el * 360 + az] = 1;
+  }
+  if (valid == 0) return e;
+  e.mean_resultant = sum.norm() / double(valid);
+  if (sum.norm() > 0) e.mean_direction = sum.normalized();
+  double solid_deg2 = 0.0;
+  for (int el = 0; el < 180; ++el)
+    for (int az = 0; az < 360; ++az)
+      if (covered[el * 360 + az]) solid_deg2 += std::cos((el + 0.5 - 90.0) * kDegToRad);
+  e.spacing_deg = std::sqrt(solid_deg2 / double(valid));
+  std::vector<float> angles;
+  angles.reserve(cloud.size() / 16 + 1);
+  for (std::size_t i = 0; i < cloud.size(); i += 16) {
+    const double r = cloud.points[i].norm();
+    if (r > 0) angles.push_back(float(std::acos(std::clamp(e.mean_direction.dot(cloud.points[i].cast<double>() / r), -1.0, 1.0))));
+  }
+  if (!angles.empty()) {
+    auto q = angles.begin() + std::ptrdiff_t(0.97 * double(angles.size() - 1));
+    std::nth_element(angles.begin(), q, angles.end());
+    e.spread_deg = *q / kDegToRad;
+  }
+  return e;
+}
+
+// A view holding the whole cloud at about the requested pixel size: a pinhole for a cone narrower than
+// 150 degrees, a panorama otherwise.
+VirtualCamera viewFor(const AngularExtent& extent, double pixel_deg, int max_width) {
+  const double fov_deg = 2.0 * extent.spread_deg + 4.0;
+  if (fov_deg < 150.0) {
+    const double half = 0.5 * fov_deg * kDegToRad;
+    const int width = std::clamp(int(2.0 * std::tan(half) / (pixel_deg * kDegToRad)), 64, max_width);
+    return virtualPinhole(extent.mean_direction, fov_deg, width, width);
+  }
+  return virtualEquirectangular(std::clamp(int(360.0 / pixel_deg), 128, 2 * max_width), extent.mean_direction);
+}
+
+// Depth of pixel (x, y) when its 5x5 neighbourhood is fully rendered and continuous, else 0.
+float continuousDepth(const ImageF& depth, int x, int y, double max_spread) {
+  float lo = std::numeric_limits<float>::max(), hi = 0.f;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      if (!depth.contains(x + dx, y + dy)) return 0.f;
+      const float d = depth.at(x + dx, y + dy);
+      if (!(d > 0.f)) return 0.f;
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+  const float centre = depth.at(x, y);
+  return (hi - lo) <= max_spread * centre ? centre : 0.f;
+}
+
+}  // namespace
+
+std::vector<EdgePoint3D> extractIntensityEdges(const PointCloud& cloud, const IntensityEdgeOptions& options) {
+  if (!cloud.hasIntensity() || cloud.size() < 100) return {};
+  const AngularExtent extent = angularExtent(cloud);
+  const double pixel_deg =
+      std::clamp(options.pixel_per_spacing * extent.spacing_deg, options.min_pixel_deg, options.max_pixel_deg);
+  const VirtualCamera view = viewFor(extent, pixel_deg, options.max_width);
+
+  LidarImageOptions render;
+  render.fill_holes_radius = 2;
+  const LidarImage lidar = renderLidarImage(cloud, *view.camera, view.T_camera_lidar, render);
+  ImageU8 grey(lidar.intensity.width, lidar.intensity.height);
+  for (std::size_t i = 0; i < grey.data.size(); ++i)
+    grey.data[i] = std::uint8_t(std::lround(255.f * std::clamp(lidar.intensity.data[i], 0.f, 1.f)));
+  ImageEdgeOptions detect;
+  detect.min_chain_pixels = 8;
+  const ImageEdges edges = detectImageEdges(grey, detect);
+
+  const Eigen::Isometry3d T_lidar_view = view.T_camera_lidar.inverse();
+  std::vector<EdgePoint3D> out;
+  for (const auto& e : edges.pixels) {
+    const float depth = continuousDepth(lidar.depth, e.x, e.y, options.max_depth_spread);
+    if (depth <= 0.f) continue;
+    const Eigen::Vector2d at = e.position.cast<double>();
+    const Eigen::Vector2d tangent(-e.normal.y(), e.normal.x());
+    const auto ray = view.camera->unproject(at), ray_along = view.camera->unproject(at + tangent);
+    if (!ray || !ray_along) continue;
+    EdgePoint3D p;
+    p.point = (T_lidar_view * (depth * ray->normalized())).cast<float>();
+    const Eigen::Vector3d along = T_lidar_view * (depth * ray_along->normalized());
+    p.direction = (along.cast<float>() - p.point).normalized();
+    p.kind = EdgeKind::IntensityChange;
+    out.push_back(p);
+  }
+  if (out.size() > options.max_points) {
+    std::vector<EdgePoint3D> kept;
+    const double stride = double(out.size()) / double(options.max_points);
+    for (std::size_t k = 0; k < options.max_points; ++k) kept.push_back(out[std::size_t(k * stride)]);
+    out.swap(kept);
+  }
+  return out;
+}
+
+}  // namespace raves
