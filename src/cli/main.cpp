@@ -9,6 +9,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"raves-calib: targetless LiDAR-camera extrinsic calibration from one point cloud and one image"};
   app.require_subcommand(1);
+  // --quiet and --verbose are accepted after the subcommand too (unknown options fall through to the app).
+  app.fallthrough();
   bool quiet = false, verbose = false;
   app.add_flag("-q,--quiet", quiet, "Print only errors")->configurable(false);
   app.add_flag("-v,--verbose", verbose, "Print debugging detail")->configurable(false);
@@ -21,6 +23,7 @@ int main(int argc, char** argv) {
   raves::cli::addSimulateCommand(app);
   raves::cli::addCalibrateCommand(app);
   raves::cli::addEvaluateCommand(app);
+  raves::cli::addReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
