@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libopencv-dev libtbb-dev libnanoflann-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev liblzf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  chromium  # headless rendering test of the HTML report
 )
 missing=()
 for p in "${packages[@]}"; do

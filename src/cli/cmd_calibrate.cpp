@@ -2,6 +2,8 @@
 #include <tbb/global_control.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <optional>
 
@@ -17,6 +19,7 @@
 #include "raves/render/colourise.hpp"
 #include "raves/render/overlay.hpp"
 #include "raves/report/heat_map.hpp"
+#include "raves/report/html_report.hpp"
 #include "raves/report/summary.hpp"
 
 namespace raves::cli {
@@ -41,6 +44,17 @@ PointCloud loadMerged(const std::vector<std::string>& paths, const CloudReadOpti
     merged.append(cloud);
   }
   return merged;
+}
+
+// What the calibration was run on, for the report.
+void writeInputs(const std::filesystem::path& path, const CalibrateArgs& args) {
+  nlohmann::json j{{"clouds", args.clouds}, {"image", args.image}, {"camera", args.camera}};
+  if (!args.initial.empty()) j["initial"] = args.initial;
+  j["distribution_weights"] = !args.no_distribution_weights;
+  j["min_range_m"] = args.min_range;
+  j["max_range_m"] = args.max_range;
+  std::ofstream out(path);
+  if (!(out << j.dump(2) << "\n")) throw InputError(path.string(), "cannot write");
 }
 
 void run(const CalibrateArgs& args) {
@@ -70,6 +84,7 @@ void run(const CalibrateArgs& args) {
   std::filesystem::create_directories(out);
   writeCalibrationJson(out / "calibration.json", result);
   writeCalibrationYaml(out / "calibration.yaml", result);
+  writeInputs(out / kInputsFileName, args);
   writeImage(out / "overlay_initial.png", drawOverlay(image, cloud, *camera, diagnostics.T_initial));
   writeImage(out / "overlay_refined.png", drawOverlay(image, cloud, *camera, result.T_camera_lidar));
   std::vector<double> totals;
