@@ -1,9 +1,26 @@
 find_package(benchmark REQUIRED)
-# Google Benchmark programs (bench_*.cpp) and accuracy programs that print tables (accuracy_*.cpp).
+# Runs the command line as a measured child process (accuracy and scaling tables).
+add_library(raves_bench_support STATIC support/child_process.cpp)
+target_include_directories(raves_bench_support PUBLIC support)
+target_compile_definitions(raves_bench_support PRIVATE RAVES_CLI_PATH="$<TARGET_FILE:raves-calib>")
+
+# Google Benchmark programs (bench_*.cpp) and programs that run the command line and print tables.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE raves benchmark::benchmark ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
-  target_compile_definitions(${name} PRIVATE RAVES_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  target_link_libraries(${name} PRIVATE raves raves_bench_support benchmark::benchmark ${OpenCV_LIBS}
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE RAVES_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+                             RAVES_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(${name} raves-calib)
 endforeach()
+
+# CI runs every program once in a short mode (release build only; labelled slow for the sanitizer run).
+foreach(name bench_calibration_steps bench_features bench_render bench_simulate)
+  add_test(NAME ${name}_short COMMAND ${name} --benchmark_min_time=0.01)
+endforeach()
+add_test(NAME accuracy_short COMMAND accuracy --short)
+add_test(NAME scaling_short COMMAND scaling --short)
+set_tests_properties(bench_calibration_steps_short bench_features_short bench_render_short bench_simulate_short
+                     accuracy_short scaling_short PROPERTIES LABELS "slow;bench")
