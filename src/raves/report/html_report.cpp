@@ -21,7 +21,7 @@ h1{margin-bottom:0.2em} h2{border-bottom:1px solid #ccc;padding-bottom:0.2em;mar
 table{border-collapse:collapse;margin:0.5em 0} td,th{border:1px solid #ddd;padding:3px 8px;text-align:left}
 td.n{text-align:right;font-family:monospace} pre{background:#f6f6f6;padding:0.6em;display:inline-block}
 .ok{color:#2e7d32} .bad{color:#c62828} .warn{background:#fff3cd;border-left:4px solid #f0ad4e;padding:0.4em 0.8em}
-figure{display:inline-block;margin:0.5em;vertical-align:top} img{max-width:100%;border:1px solid #ccc}
+figure{display:inline-block;margin:0.5em;vertical-align:top;max-width:48%} img{max-width:100%;border:1px solid #ccc}
 .chart text{font-size:13px;font-family:system-ui,sans-serif}
 )";
 

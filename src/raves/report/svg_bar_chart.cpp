@@ -36,7 +36,11 @@ std::string svgBarChart(const std::vector<Bar>& bars, const std::string& unit, s
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const int y = int(i) * kRow + 4;
     const double w = std::max(1.0, plot * std::max(0.0, bars[i].value) / top);
-    std::snprintf(value, sizeof value, "%.3g %s", bars[i].value, unit.c_str());
+    // Unitless bars are counts: print them whole.
+    if (unit.empty())
+      std::snprintf(value, sizeof value, "%.0f", bars[i].value);
+    else
+      std::snprintf(value, sizeof value, "%.3g %s", bars[i].value, unit.c_str());
     s << "<text x=\"" << kLabel - 6 << "\" y=\"" << y + 15 << "\" text-anchor=\"end\">" << htmlEscape(bars[i].label)
       << "</text><rect x=\"" << kLabel << "\" y=\"" << y + 3 << "\" width=\"" << w << "\" height=\"" << kRow - 8
       << "\" fill=\"" << (bars[i].warn ? "#d9534f" : "#4a90d9") << "\"/><text x=\"" << kLabel + w + 6 << "\" y=\""
