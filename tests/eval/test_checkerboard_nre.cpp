@@ -90,7 +90,9 @@ TEST(CheckerboardNre, SimulatedBoardsAreFoundWhereTheManifestPutsThem) {
     sim::SimulationOptions o;
     o.scene = sim::SceneKind::Indoor;
     o.checkerboard = true;
-    o.lidar = sim::LidarKind::Vlp16;
+    // 128 beams: an upright board's top and bottom edges fall between the rings of sparser LiDARs (the
+    // LCE-Calib rig tilts its board for that reason).
+    o.lidar = sim::LidarKind::Os1_128;
     o.image_scale = 0.75;
     o.seed = seed;
     const sim::SimulatedCase c = sim::simulate(o);
@@ -107,9 +109,9 @@ TEST(CheckerboardNre, SimulatedBoardsAreFoundWhereTheManifestPutsThem) {
       worst = std::max(worst, nearest);
     }
     EXPECT_LT(worst, 0.03) << "seed " << seed;
-    const double rotated =
-        evaluateCheckerboard(c.clouds[0], c.image, *c.camera, rotatedAboutCamera(c.T_camera_lidar, {1, 1, 0}, 1.0), spec)
-            .reprojection.nre_px;
+    const double rotated = boardReprojectionError(truth.board.corners, truth.image_corners, spec.cols, spec.rows,
+                                                  *c.camera, rotatedAboutCamera(c.T_camera_lidar, {1, 1, 0}, 1.0))
+                               ->nre_px;
     std::cout << "seed " << seed << ": corners within " << worst * 100 << " cm; NRE ground truth "
               << truth.reprojection.nre_px << " px, rotated 1 deg " << rotated << " px\n";
     EXPECT_LT(truth.reprojection.nre_px, 0.5 * rotated) << "seed " << seed;
@@ -120,11 +122,12 @@ TEST(CheckerboardNre, LceCalibGroundTruthBeatsOneDegreeOff) {
   RAVES_REQUIRE_SHARED_DATA(data);
   const auto cases = nlohmann::json::parse(std::ifstream(data / "cases.json"))["cases"];
   int frames = 0;
+  double truth_sum = 0.0, off_sum[3] = {0.0, 0.0, 0.0};
   for (const auto& entry : cases) {
     if (!entry.contains("checkerboard")) continue;
-    const auto& board = entry["checkerboard"];
-    CheckerboardSpec spec{board["inner_corners"][0], board["inner_corners"][1], board["square_m"], {}};
-    spec.board_size_m = Eigen::Vector2d(board["board_size_m"][0], board["board_size_m"][1]);
+    const auto& geometry = entry["checkerboard"];
+    CheckerboardSpec spec{geometry["inner_corners"][0], geometry["inner_corners"][1], geometry["square_m"], {}};
+    spec.board_size_m = Eigen::Vector2d(geometry["board_size_m"][0], geometry["board_size_m"][1]);
     const PointCloud cloud = readPointCloud(data / entry["lidar"].get<std::string>());
     const ImageU8 image = readImage(data / entry["image"].get<std::string>());
     const auto camera = cameraFromJsonText(entry["camera"].dump());
@@ -132,17 +135,28 @@ TEST(CheckerboardNre, LceCalibGroundTruthBeatsOneDegreeOff) {
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) m(r, c) = entry["T_camera_lidar"][r][c];
     const Eigen::Isometry3d truth(m);
-    if (!detectCheckerboardCorners(image, spec.cols, spec.rows)) continue;  // board out of view or blurred
+    // Corners and board are found once; the board found does not depend on the extrinsic that seeds it.
+    const auto corners = detectCheckerboardCorners(image, spec.cols, spec.rows);
+    if (!corners) continue;  // board out of view or blurred
     ++frames;
-    const double nre = evaluateCheckerboard(cloud, image, *camera, truth, spec).reprojection.nre_px;
-    for (const Eigen::Vector3d axis : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()}) {
-      const double off =
-          evaluateCheckerboard(cloud, image, *camera, rotatedAboutCamera(truth, axis, 1.0), spec).reprojection.nre_px;
-      std::cout << entry["id"].get<std::string>() << ": NRE ground truth " << nre << " px, rotated 1 deg about "
-                << axis.transpose() << ": " << off << " px\n";
-      EXPECT_LT(nre, 0.7 * off) << entry["id"];
+    const BoardInCloud board = locateBoard(cloud, *corners, *camera, truth, spec);
+    const auto nreOf = [&](const Eigen::Isometry3d& T) {
+      return boardReprojectionError(board.corners, *corners, spec.cols, spec.rows, *camera, T)->nre_px;
+    };
+    const double nre = nreOf(truth);
+    truth_sum += nre;
+    for (int k = 0; k < 3; ++k) {
+      const double off = nreOf(rotatedAboutCamera(truth, Eigen::Vector3d::Unit(k), 1.0));
+      off_sum[k] += off;
+      std::cout << entry["id"].get<std::string>() << ": NRE ground truth " << nre << " px, rotated 1 deg about camera "
+                << "xyz"[k] << ": " << off << " px\n";
+      // A roll about the optical axis barely moves a board near the image centre (it is compared on average).
+      if (k < 2) {
+        EXPECT_LT(nre, 0.5 * off) << entry["id"] << " axis " << k;
+      }
     }
   }
+  for (int k = 0; k < 3; ++k) EXPECT_LT(truth_sum, off_sum[k]) << "mean over the frames, axis " << k;
   EXPECT_GE(frames, 5);
 }
 

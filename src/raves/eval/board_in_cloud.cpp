@@ -48,6 +48,33 @@ std::vector<std::size_t> ransacInliers(const PointCloud& cloud, const std::vecto
   return best;
 }
 
+// Drops points of thin in-plane appendages (the board's stand, a holder's arm): their neighbourhood within
+// `radius` is a strip, where the board's, even at its corners and between sparse scan lines, is a disc sector.
+std::vector<std::size_t> withoutAppendages(const std::vector<Eigen::Vector2d>& points, double radius) {
+  constexpr double kMinWidth = 0.03;  // m: smallest second-axis spread of a board neighbourhood
+  constexpr std::size_t kMaxReference = 4000;  // neighbours are counted on a subsample of dense boards
+  const std::size_t stride = std::max<std::size_t>(1, points.size() / kMaxReference);
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+    int n = 0;
+    for (std::size_t j = 0; j < points.size(); j += stride) {
+      const Eigen::Vector2d d = points[j] - points[i];
+      if (d.squaredNorm() > radius * radius) continue;
+      mean += d;
+      second += d * d.transpose();
+      ++n;
+    }
+    if (n < 3) continue;
+    mean /= n;
+    const Eigen::Matrix2d cov = second / n - mean * mean.transpose();
+    if (std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()[0])) >= kMinWidth)
+      kept.push_back(i);
+  }
+  return kept;
+}
+
 }  // namespace
 
 std::optional<BoardInCloud> findBoardInCloud(const PointCloud& cloud, const std::vector<std::size_t>& seeds,
@@ -77,7 +104,9 @@ std::optional<BoardInCloud> findBoardInCloud(const PointCloud& cloud, const std:
     in_plane.emplace_back(u.dot(d), v.dot(d));
     square_sum += std::pow(plane.normal.dot(d), 2);
   }
-  const auto outline = fitRectangle(in_plane, spec.board_size_m);
+  std::vector<Eigen::Vector2d> body;
+  for (auto k : withoutAppendages(in_plane, 0.25 * nominal.minCoeff())) body.push_back(in_plane[k]);
+  const auto outline = fitRectangle(body, spec.board_size_m);
   if (!outline) return std::nullopt;
   // Reject planes that are no board: a wall or the floor fills far more than the board's outline.
   const auto sorted = [](const Eigen::Vector2d& s) { return Eigen::Vector2d(s.maxCoeff(), s.minCoeff()); };
