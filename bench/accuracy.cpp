@@ -86,8 +86,9 @@ std::optional<Case> simulatedCase(const std::string& line, const fs::path& dir) 
 std::vector<Case> realCases(const fs::path& data, const fs::path& work) {
   std::ifstream in(data / "cases.json");
   if (!in) return {};
+  const nlohmann::json all = nlohmann::json::parse(in);
   std::vector<Case> cases;
-  for (const auto& entry : nlohmann::json::parse(in)["cases"]) {
+  for (const auto& entry : all["cases"]) {
     if (entry.value("cropped_with_ground_truth", false)) continue;
     const std::string id = entry["id"];
     const fs::path dir = work / id;
