@@ -27,6 +27,11 @@ find_package(TBB REQUIRED)
 find_package(liblzf REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nanoflann REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(BZip2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 # One static library per role, each globbing its own folder, so a stage is added by adding files.
 function(raves_module name)
@@ -50,10 +55,12 @@ raves_module(sim DEPS raves_core raves_io raves_render PRIVATE_DEPS ${OpenCV_LIB
 raves_module(features DEPS raves_core PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb nanoflann::nanoflann)
 raves_module(calib DEPS raves_core raves_render raves_features PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
 raves_module(eval DEPS raves_core raves_render raves_calib PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+raves_module(bag DEPS raves_core raves_io PRIVATE_DEPS ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json SQLite::SQLite3 BZip2::BZip2 PkgConfig::LZ4
+             PkgConfig::ZSTD)
 raves_module(report DEPS raves_core raves_io raves_calib raves_eval PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json yaml-cpp)
 
 add_library(raves INTERFACE)
-target_link_libraries(raves INTERFACE raves_core raves_io raves_render raves_features raves_sim raves_calib raves_eval raves_report)
+target_link_libraries(raves INTERFACE raves_core raves_io raves_render raves_features raves_sim raves_calib raves_eval raves_report raves_bag)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(raves-calib ${cli_sources})

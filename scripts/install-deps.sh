@@ -6,6 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libopencv-dev libtbb-dev libnanoflann-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev liblzf-dev
+  libsqlite3-dev liblz4-dev libzstd-dev libbz2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()

@@ -202,6 +202,16 @@ Intrinsics fromCalibText(const io_detail::CalibText& calib, const std::string& s
 
 }  // namespace
 
+std::unique_ptr<CameraModel> cameraFromIntrinsics(const std::string& source, ImageSize size, const double (&K)[9],
+                                                  const std::string& distortion_model, const std::vector<double>& D) {
+  Intrinsics in;
+  in.distortion_model = distortion_model;
+  in.size = size;
+  in.K = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(K);
+  in.D = D;
+  return makeCamera(source, std::move(in), std::nullopt);
+}
+
 std::unique_ptr<CameraModel> readCamera(const std::filesystem::path& path, std::optional<ImageSize> image_size) {
   const std::string src = path.string();
   const std::string text = io_detail::readFileBytes(path);

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "raves/core/camera.hpp"
 
@@ -26,6 +27,10 @@ struct ImageSize {
 /// that is an InputError (the intrinsics belong to another image).
 std::unique_ptr<CameraModel> readCamera(const std::filesystem::path& path,
                                         std::optional<ImageSize> image_size = std::nullopt);
+/// A camera from intrinsics already parsed (e.g. a recorded sensor_msgs/CameraInfo): K row-major 3x3, the
+/// distortion model as ROS names it, its coefficients. The same checks as the file readers; throws InputError.
+std::unique_ptr<CameraModel> cameraFromIntrinsics(const std::string& source, ImageSize size, const double (&K)[9],
+                                                  const std::string& distortion_model, const std::vector<double>& D);
 /// The plain-JSON form, from text (used for cases.json entries too).
 std::unique_ptr<CameraModel> cameraFromJsonText(const std::string& json_text, const std::string& source = "json");
 /// ROS camera_info YAML, which every reader above accepts back.

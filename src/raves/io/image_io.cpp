@@ -12,7 +12,7 @@ namespace raves {
 namespace {
 
 /// 16-bit to 8-bit by the 99.9th percentile, so a few hot pixels do not leave the rest of the image black.
-cv::Mat to8Bit(const cv::Mat& image16) {
+cv::Mat scaledTo8Bit(const cv::Mat& image16) {
   std::vector<std::size_t> histogram(65536, 0);
   for (int r = 0; r < image16.rows; ++r) {
     const auto* row = image16.ptr<std::uint16_t>(r);
@@ -25,6 +25,19 @@ cv::Mat to8Bit(const cv::Mat& image16) {
   cv::Mat out;
   image16.convertTo(out, CV_8U, 255.0 / double(std::max<std::size_t>(p999, 1)));
   return out;
+}
+
+/// 8-bit grey or BGR, whatever the decoder returned.
+ImageU8 normalised(cv::Mat image, const std::string& src) {
+  if (image.depth() == CV_16U) image = scaledTo8Bit(image);
+  else if (image.depth() != CV_8U) throw InputError(src, "unsupported pixel depth (8- or 16-bit expected)");
+  switch (image.channels()) {
+    case 1: case 3: break;
+    case 2: cv::extractChannel(image, image, 0); break;  // grey + alpha
+    case 4: cv::cvtColor(image, image, cv::COLOR_BGRA2BGR); break;
+    default: throw InputError(src, "unsupported channel count " + std::to_string(image.channels()));
+  }
+  return fromMat<std::uint8_t>(image);
 }
 
 }  // namespace
@@ -40,16 +53,22 @@ ImageU8 readImage(const std::filesystem::path& path) {
     throw InputError(src, "cannot decode image: " + e.msg);
   }
   if (image.empty()) throw InputError(src, "cannot decode image (unsupported or corrupt)");
-  if (image.depth() == CV_16U) image = to8Bit(image);
-  else if (image.depth() != CV_8U) throw InputError(src, "unsupported pixel depth (8- or 16-bit expected)");
-  switch (image.channels()) {
-    case 1: case 3: break;
-    case 2: cv::extractChannel(image, image, 0); break;  // grey + alpha
-    case 4: cv::cvtColor(image, image, cv::COLOR_BGRA2BGR); break;
-    default: throw InputError(src, "unsupported channel count " + std::to_string(image.channels()));
-  }
-  return fromMat<std::uint8_t>(image);
+  return normalised(image, src);
 }
+
+ImageU8 decodeImage(const std::string& source, std::string_view encoded) {
+  cv::Mat image;
+  try {
+    const cv::Mat bytes(1, int(encoded.size()), CV_8U, const_cast<char*>(encoded.data()));
+    if (!encoded.empty()) image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw InputError(source, "cannot decode image: " + e.msg);
+  }
+  if (image.empty()) throw InputError(source, "cannot decode image (unsupported or corrupt)");
+  return normalised(image, source);
+}
+
+ImageU8 to8Bit(const ImageU16& image) { return fromMat<std::uint8_t>(scaledTo8Bit(asMat(image))); }
 
 void writeImage(const std::filesystem::path& path, const ImageU8& image) {
   const std::string ext = io_detail::toLower(path.extension().string());
