@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "calibrate_bag_input.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "raves/calib/calibrate.hpp"
@@ -29,6 +30,7 @@ struct CalibrateArgs {
   bool no_distribution_weights = false;
   int threads = 0;
   double min_range = 0.5, max_range = 120.0;
+  BagInputOptions bag;
 };
 
 PointCloud loadMerged(const std::vector<std::string>& paths, const CloudReadOptions& read) {
@@ -47,12 +49,24 @@ void run(const CalibrateArgs& args) {
   std::optional<tbb::global_control> threads;
   if (args.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, args.threads);
 
-  CloudReadOptions read;
-  if (!args.bin_fields.empty()) read.bin_fields = parseBinFields(args.bin_fields);
-  const PointCloud cloud = loadMerged(args.clouds, read);
-  const ImageU8 image = readImage(args.image);
-  const auto camera = readCamera(args.camera, ImageSize{image.width, image.height});
-  checkImageMatchesCamera(args.image, {image.width, image.height}, *camera);
+  CalibrationInputs inputs;
+  if (!args.bag.bag.empty()) {
+    BagInputOptions bag = args.bag;
+    bag.camera_file = args.camera;
+    inputs = loadBagInputs(bag);
+  } else {
+    if (args.clouds.empty() || args.image.empty() || args.camera.empty())
+      throw InputError("calibrate", "give --cloud, --image and --camera, or --bag");
+    CloudReadOptions read;
+    if (!args.bin_fields.empty()) read.bin_fields = parseBinFields(args.bin_fields);
+    inputs.cloud = loadMerged(args.clouds, read);
+    inputs.image = readImage(args.image);
+    inputs.camera = readCamera(args.camera, ImageSize{inputs.image.width, inputs.image.height});
+    checkImageMatchesCamera(args.image, {inputs.image.width, inputs.image.height}, *inputs.camera);
+  }
+  const PointCloud& cloud = inputs.cloud;
+  const ImageU8& image = inputs.image;
+  const CameraModel* camera = inputs.camera.get();
 
   CalibrationOptions options;
   options.distribution_weights = !args.no_distribution_weights;
@@ -91,12 +105,22 @@ void addCalibrateCommand(CLI::App& app) {
                                               "and no initial guess");
   cmd->add_option("--cloud", args->clouds,
                   "Point cloud file (.pcd, .ply, KITTI .bin); repeat for several scans of a static rig, which are "
-                  "merged")
-      ->required();
-  cmd->add_option("--image", args->image, "Camera image (any format OpenCV reads)")->required()->check(CLI::ExistingFile);
+                  "merged");
+  cmd->add_option("--image", args->image, "Camera image (any format OpenCV reads)")->check(CLI::ExistingFile);
   cmd->add_option("--camera", args->camera,
-                  "Camera intrinsics: ROS camera_info YAML, OpenCV YAML, JSON or KITTI calibration text")
-      ->required();
+                  "Camera intrinsics: ROS camera_info YAML, OpenCV YAML, JSON or KITTI calibration text (with --bag: "
+                  "instead of a camera_info topic)");
+  auto* bag = cmd->add_option("--bag", args->bag.bag,
+                              "Recording (ROS 1 .bag, ROS 2 bag directory or .db3, .mcap) to take the cloud, image and "
+                              "camera_info from, instead of --cloud and --image");
+  bag->excludes(cmd->get_option("--cloud"))->excludes(cmd->get_option("--image"));
+  cmd->add_option("--lidar-topic", args->bag.lidar_topic, "With --bag: point cloud topic (default: the only one)")->needs(bag);
+  cmd->add_option("--image-topic", args->bag.image_topic, "With --bag: image topic (default: the only one)")->needs(bag);
+  cmd->add_option("--camera-info-topic", args->bag.camera_info_topic,
+                  "With --bag: camera_info topic (default: the only one)")->needs(bag);
+  cmd->add_option("--start", args->bag.start, "With --bag: seconds after the recording's first message")->needs(bag);
+  cmd->add_option("--duration", args->bag.duration,
+                  "With --bag: merge the clouds of this many seconds from --start (default: one cloud)")->needs(bag);
   cmd->add_option("--out", args->out, "Output directory for calibration.json/.yaml, overlays, heat map, coloured cloud")
       ->required();
   cmd->add_option("--initial", args->initial,

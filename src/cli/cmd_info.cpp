@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "raves/bag/bag_messages.hpp"
+#include "raves/bag/bag_reader.hpp"
 #include "raves/core/error.hpp"
 #include "raves/core/transform.hpp"
 #include "raves/io/camera_io.hpp"
@@ -178,10 +180,29 @@ void printCalibrationFile(const std::string& path, const InfoOptions& options) {
   if (extrinsic) printTransform(*extrinsic);
 }
 
+/// A recording's topics with their types, counts, spans and rates.
+void printBag(const std::string& path) {
+  const auto bag = openBag(path);
+  std::uint64_t messages = 0;
+  for (const auto& t : bag->topics()) messages += t.count;
+  std::cout << path << "\n  format: " << bag->format() << "\n"
+            << fmt("  duration: %.3f s (from %.9f to %.9f s since the epoch), %llu messages, %zu topics\n",
+                   double(bag->endNs() - bag->startNs()) * 1e-9, double(bag->startNs()) * 1e-9,
+                   double(bag->endNs()) * 1e-9, static_cast<unsigned long long>(messages), bag->topics().size());
+  for (const auto& t : bag->topics()) {
+    const double span = double(t.last_ns - t.first_ns) * 1e-9;
+    const std::string rate = t.count > 1 && span > 0 ? fmt(", %.2f Hz", double(t.count - 1) / span) : "";
+    std::cout << "  " << t.name << "\n    " << t.type << " (" << kindName(messageKind(t.type)) << ")"
+              << fmt(": %llu messages over %.3f s", static_cast<unsigned long long>(t.count), span) << rate
+              << fmt(", from +%.3f s\n", double(t.first_ns - bag->startNs()) * 1e-9);
+  }
+}
+
 void runInfo(const InfoOptions& options) {
   for (const auto& path : options.files) {
     const std::string ext = lowerExtension(path);
-    if (ext == ".pcd" || ext == ".ply" || ext == ".bin") printCloud(path, options);
+    if (looksLikeBag(path)) printBag(path);
+    else if (ext == ".pcd" || ext == ".ply" || ext == ".bin") printCloud(path, options);
     else if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff")
       printImage(path);
     else printCalibrationFile(path, options);
@@ -192,8 +213,8 @@ void runInfo(const InfoOptions& options) {
 
 void addInfoCommand(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
-  auto* cmd = app.add_subcommand("info", "Describe point clouds, images, camera and extrinsic files");
-  cmd->add_option("files", options->files, "Files to describe (.pcd .ply .bin, images, camera / extrinsic files)")
+  auto* cmd = app.add_subcommand("info", "Describe point clouds, images, camera and extrinsic files, and recordings");
+  cmd->add_option("files", options->files, "Files to describe (.pcd .ply .bin, images, camera / extrinsic files, .bag .mcap .db3 or a ROS 2 bag directory)")
       ->required();
   cmd->add_option("--bin-fields", options->bin_fields,
                   "Float32 fields of a raw .bin, e.g. x,y,z,intensity,ring (_ skips one); default KITTI x,y,z,intensity");

@@ -32,6 +32,9 @@ class McapReader final : public BagReader {
   explicit McapReader(const std::string& path) : BagReader(path), file_(path) {
     if (file_.size() < 2 * kMagic.size() || file_.read(0, kMagic.size(), "the magic") != kMagic)
       throw InputError(source_, "not an MCAP file (no MCAP magic at the start)");
+    if (file_.read(file_.size() - kMagic.size(), kMagic.size(), "the closing magic") != kMagic)
+      throw InputError(source_, "truncated: the file does not end with the MCAP magic (it was not closed; "
+                                "'mcap recover' can repair it)");
     if (!countFromSummary()) countByReading();
     finishTopics();
     topics_final_ = true;
@@ -171,10 +174,9 @@ class McapReader final : public BagReader {
   /// Channels from the summary and counts from the message indexes; false when the file lacks them, or when
   /// they disagree with its statistics (then every message is read instead).
   bool countFromSummary() {
+    if (file_.size() < 2 * kMagic.size() + kFooterSize) return false;
     ByteCursor footer(file_.read(file_.size() - kMagic.size() - kFooterSize, kFooterSize, "the footer"), source_);
     if (footer.u8("footer opcode") != Footer || footer.u64("footer length") != 20) return false;
-    if (file_.read(file_.size() - kMagic.size(), kMagic.size(), "the closing magic") != kMagic)
-      throw InputError(source_, "truncated: the closing MCAP magic is missing");
     const std::uint64_t summary_start = footer.u64("summary start");
     const std::uint64_t summary_end = file_.size() - kMagic.size() - kFooterSize;
     if (summary_start == 0 || summary_start > summary_end) return false;
