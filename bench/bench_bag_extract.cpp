@@ -49,8 +49,13 @@ void addFrame(raves::test::Ros1BagWriter& writer, int frame, std::string& cloud,
   }
 }
 
-/// Runs the shell command, returning its wall time; `peak_kb` receives that child's maximum resident set.
-double runChild(const std::string& command, long& peak_kb) {
+struct ChildRun {
+  double wall_s = 0, cpu_s = 0;  ///< the machine may be shared: CPU time shows the work itself
+  long peak_kb = 0;              ///< maximum resident set
+};
+
+/// Runs the shell command and measures it.
+ChildRun runChild(const std::string& command) {
   const auto t = Clock::now();
   std::string shell_command = command;
   char sh[] = "sh", dash_c[] = "-c";
@@ -63,8 +68,14 @@ double runChild(const std::string& command, long& peak_kb) {
     std::fprintf(stderr, "failed: %s\n", command.c_str());
     std::exit(1);
   }
-  peak_kb = usage.ru_maxrss;
-  return since(t);
+  const auto seconds = [](const timeval& v) { return double(v.tv_sec) + 1e-6 * double(v.tv_usec); };
+  return {since(t), seconds(usage.ru_utime) + seconds(usage.ru_stime), usage.ru_maxrss};
+}
+
+void report(const char* what, const ChildRun& run, double bag_mb) {
+  std::printf("%s: %.1f s wall (%.0f MB/s of bag), %.1f s CPU (%.0f MB/s per CPU second), peak RSS %.0f MB\n", what,
+              run.wall_s, bag_mb / run.wall_s, run.cpu_s, bag_mb / run.cpu_s, double(run.peak_kb) / 1024.0);
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -92,23 +103,20 @@ int main(int argc, char** argv) {
               bag.c_str(), bag_mb, frames, kCloudWidth * kCloudRings, kImageWidth, kImageHeight,
               codec.empty() ? "uncompressed" : codec.c_str(), write_s, bag_mb / write_s);
 
-  long peak_kb = 0;
+  std::fflush(stdout);
   const std::string cli = RAVES_CLI_PATH;
-  const double cat_s = runChild("cat '" + bag.string() + "' > /dev/null", peak_kb);
-  std::printf("reading the file (cat): %.2f s, %.0f MB/s\n", cat_s, bag_mb / cat_s);
-  const double info_s = runChild("'" + cli + "' info '" + bag.string() + "' > /dev/null", peak_kb);
-  std::printf("info: %.2f s, peak RSS %.0f MB\n", info_s, double(peak_kb) / 1024.0);
-  const double points_s = runChild("'" + cli + "' -q extract --bag '" + bag.string() + "' --out '" + out.string() +
-                                       "_points' --topics /points", peak_kb);
-  std::printf("extract clouds only (PCD): %.1f s, %.0f MB/s of bag, peak RSS %.0f MB\n", points_s, bag_mb / points_s,
-              double(peak_kb) / 1024.0);
+  report("reading the file (cat)", runChild("cat '" + bag.string() + "' > /dev/null"), bag_mb);
+  report("info", runChild("'" + cli + "' info '" + bag.string() + "' > /dev/null"), bag_mb);
+  report("extract clouds only (PCD)",
+         runChild("'" + cli + "' -q extract --bag '" + bag.string() + "' --out '" + out.string() + "_points' --topics /points"),
+         bag_mb);
   std::filesystem::remove_all(out.string() + "_points");
-  const double extract_s = runChild("'" + cli + "' -q extract --bag '" + bag.string() + "' --out '" + out.string() + "'", peak_kb);
+  report("extract all (PCD + PNG + camera.yaml)",
+         runChild("'" + cli + "' -q extract --bag '" + bag.string() + "' --out '" + out.string() + "'"), bag_mb);
   std::uintmax_t written = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(out))
     if (e.is_regular_file()) written += e.file_size();
-  std::printf("extract all (PCD + PNG + camera.yaml): %.1f s, %.0f MB/s of bag, %.0f MB written, peak RSS %.0f MB\n",
-              extract_s, bag_mb / extract_s, double(written) * 1e-6, double(peak_kb) / 1024.0);
+  std::printf("written: %.0f MB\n", double(written) * 1e-6);
   std::filesystem::remove_all(dir);
   return 0;
 }
