@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
@@ -180,15 +181,21 @@ void printCalibrationFile(const std::string& path, const InfoOptions& options) {
   if (extrinsic) printTransform(*extrinsic);
 }
 
+/// Nanoseconds since the epoch as exact decimal seconds.
+std::string epochSeconds(std::int64_t ns) {
+  return fmt("%s%lld.%09lld", ns < 0 ? "-" : "", static_cast<long long>(std::llabs(ns) / 1000000000),
+             static_cast<long long>(std::llabs(ns) % 1000000000));
+}
+
 /// A recording's topics with their types, counts, spans and rates.
 void printBag(const std::string& path) {
   const auto bag = openBag(path);
   std::uint64_t messages = 0;
   for (const auto& t : bag->topics()) messages += t.count;
   std::cout << path << "\n  format: " << bag->format() << "\n"
-            << fmt("  duration: %.3f s (from %.9f to %.9f s since the epoch), %llu messages, %zu topics\n",
-                   double(bag->endNs() - bag->startNs()) * 1e-9, double(bag->startNs()) * 1e-9,
-                   double(bag->endNs()) * 1e-9, static_cast<unsigned long long>(messages), bag->topics().size());
+            << fmt("  duration: %.3f s (from %s to %s s since the epoch), %llu messages, %zu topics\n",
+                   double(bag->endNs() - bag->startNs()) * 1e-9, epochSeconds(bag->startNs()).c_str(),
+                   epochSeconds(bag->endNs()).c_str(), static_cast<unsigned long long>(messages), bag->topics().size());
   for (const auto& t : bag->topics()) {
     const double span = double(t.last_ns - t.first_ns) * 1e-9;
     const std::string rate = t.count > 1 && span > 0 ? fmt(", %.2f Hz", double(t.count - 1) / span) : "";
