@@ -75,12 +75,19 @@ DecodedCloud fromPointCloud2(const PointCloud2Msg& m, const std::string& source)
                                    std::to_string(m.width) + "x" + std::to_string(m.height) + " points need");
   }
   assembler.reserve(points, points);
+  struct Used {
+    int role;
+    io_detail::ScalarType type;
+    std::uint32_t offset;
+  };
+  std::vector<Used> used;  // only the fields that feed a channel, so the per-point loop skips nothing
+  for (std::size_t f = 0; f < roles.size(); ++f)
+    if (roles[f] != io_detail::FieldRole::None) used.push_back({int(roles[f]), types[f], m.fields[f].offset});
   std::array<double, io_detail::kRoleCount> values{};
   for (std::uint32_t row = 0; row < m.height; ++row)
     for (std::uint32_t col = 0; col < m.width; ++col) {
       const char* point = m.data.data() + std::size_t(row) * m.row_step + std::size_t(col) * m.point_step;
-      for (std::size_t f = 0; f < roles.size(); ++f)
-        if (roles[f] != io_detail::FieldRole::None) values[int(roles[f])] = types[f].decode(point + m.fields[f].offset);
+      for (const Used& u : used) values[u.role] = u.type.decode(point + u.offset);
       assembler.add(values);
     }
   DecodedCloud out;
