@@ -13,6 +13,8 @@ namespace raves::bag_detail {
 class ByteCursor {
  public:
   ByteCursor(std::string_view bytes, const std::string& source) : bytes_(bytes), source_(&source) {}
+  /// The cursor only views its bytes: a temporary string would be gone before the first read.
+  ByteCursor(std::string&& bytes, const std::string& source) = delete;
 
   std::size_t position() const { return pos_; }
   std::size_t remaining() const { return bytes_.size() - pos_; }

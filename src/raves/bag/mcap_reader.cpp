@@ -115,7 +115,8 @@ class McapReader final : public BagReader {
     std::string content, compressed;
     const std::uint64_t end = file_.size() - kMagic.size();
     while (offset < end) {
-      ByteCursor head(file_.read(offset, kRecordHead, "a record header"), source_);
+      const std::string head_bytes = file_.read(offset, kRecordHead, "a record header");
+      ByteCursor head(head_bytes, source_);
       const std::uint8_t op = head.u8("record opcode");
       const std::uint64_t length = head.u64("record length");
       const std::uint64_t body = offset + kRecordHead;
@@ -175,7 +176,8 @@ class McapReader final : public BagReader {
   /// they disagree with its statistics (then every message is read instead).
   bool countFromSummary() {
     if (file_.size() < 2 * kMagic.size() + kFooterSize) return false;
-    ByteCursor footer(file_.read(file_.size() - kMagic.size() - kFooterSize, kFooterSize, "the footer"), source_);
+    const std::string footer_bytes = file_.read(file_.size() - kMagic.size() - kFooterSize, kFooterSize, "the footer");
+    ByteCursor footer(footer_bytes, source_);
     if (footer.u8("footer opcode") != Footer || footer.u64("footer length") != 20) return false;
     const std::uint64_t summary_start = footer.u64("summary start");
     const std::uint64_t summary_end = file_.size() - kMagic.size() - kFooterSize;

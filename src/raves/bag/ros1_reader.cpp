@@ -111,12 +111,14 @@ class Ros1Reader final : public BagReader {
  private:
   /// The record whose header starts at `offset` in the file; `header_bytes` keeps the header's storage.
   Record fileRecord(std::uint64_t offset, std::string& header_bytes) {
-    ByteCursor length(file_.read(offset, 4, "a record header length"), source_);
+    const std::string length_bytes = file_.read(offset, 4, "a record header length");
+    ByteCursor length(length_bytes, source_);
     const std::uint32_t header_size = length.u32("record header length");
     file_.readInto(header_bytes, offset + 4, header_size, "a record header");
     Record record;
     parseFields(header_bytes, record, source_);
-    ByteCursor data_length(file_.read(offset + 4 + header_size, 4, "a record data length"), source_);
+    const std::string data_length_bytes = file_.read(offset + 4 + header_size, 4, "a record data length");
+    ByteCursor data_length(data_length_bytes, source_);
     record.data_offset = offset + 8 + header_size;
     record.data_size = data_length.u32("record data length");
     if (record.data_size > file_.size() - std::min(file_.size(), record.data_offset))
