@@ -24,3 +24,8 @@ add_test(NAME accuracy_short COMMAND accuracy --short)
 add_test(NAME scaling_short COMMAND scaling --short)
 set_tests_properties(bench_calibration_steps_short bench_features_short bench_render_short bench_simulate_short
                      accuracy_short scaling_short PROPERTIES LABELS "slow;bench")
+# The extraction benchmark writes its bag with the test suite's writers and runs the command line.
+target_include_directories(bench_bag_extract PRIVATE ${PROJECT_SOURCE_DIR}/tests/bag)
+target_compile_definitions(bench_bag_extract PRIVATE RAVES_CLI_PATH="$<TARGET_FILE:raves-calib>")
+target_link_libraries(bench_bag_extract PRIVATE SQLite::SQLite3 BZip2::BZip2 PkgConfig::LZ4 PkgConfig::ZSTD)
+add_dependencies(bench_bag_extract raves-calib)

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
@@ -9,6 +10,8 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "raves/bag/bag_messages.hpp"
+#include "raves/bag/bag_reader.hpp"
 #include "raves/core/error.hpp"
 #include "raves/core/transform.hpp"
 #include "raves/io/camera_io.hpp"
@@ -178,10 +181,35 @@ void printCalibrationFile(const std::string& path, const InfoOptions& options) {
   if (extrinsic) printTransform(*extrinsic);
 }
 
+/// Nanoseconds since the epoch as exact decimal seconds.
+std::string epochSeconds(std::int64_t ns) {
+  return fmt("%s%lld.%09lld", ns < 0 ? "-" : "", static_cast<long long>(std::llabs(ns) / 1000000000),
+             static_cast<long long>(std::llabs(ns) % 1000000000));
+}
+
+/// A recording's topics with their types, counts, spans and rates.
+void printBag(const std::string& path) {
+  const auto bag = openBag(path);
+  std::uint64_t messages = 0;
+  for (const auto& t : bag->topics()) messages += t.count;
+  std::cout << path << "\n  format: " << bag->format() << "\n"
+            << fmt("  duration: %.3f s (from %s to %s s since the epoch), %llu messages, %zu topics\n",
+                   double(bag->endNs() - bag->startNs()) * 1e-9, epochSeconds(bag->startNs()).c_str(),
+                   epochSeconds(bag->endNs()).c_str(), static_cast<unsigned long long>(messages), bag->topics().size());
+  for (const auto& t : bag->topics()) {
+    const double span = double(t.last_ns - t.first_ns) * 1e-9;
+    const std::string rate = t.count > 1 && span > 0 ? fmt(", %.2f Hz", double(t.count - 1) / span) : "";
+    std::cout << "  " << t.name << "\n    " << t.type << " (" << kindName(messageKind(t.type)) << ")"
+              << fmt(": %llu messages over %.3f s", static_cast<unsigned long long>(t.count), span) << rate
+              << fmt(", from +%.3f s\n", double(t.first_ns - bag->startNs()) * 1e-9);
+  }
+}
+
 void runInfo(const InfoOptions& options) {
   for (const auto& path : options.files) {
     const std::string ext = lowerExtension(path);
-    if (ext == ".pcd" || ext == ".ply" || ext == ".bin") printCloud(path, options);
+    if (looksLikeBag(path)) printBag(path);
+    else if (ext == ".pcd" || ext == ".ply" || ext == ".bin") printCloud(path, options);
     else if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff")
       printImage(path);
     else printCalibrationFile(path, options);
@@ -192,8 +220,8 @@ void runInfo(const InfoOptions& options) {
 
 void addInfoCommand(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
-  auto* cmd = app.add_subcommand("info", "Describe point clouds, images, camera and extrinsic files");
-  cmd->add_option("files", options->files, "Files to describe (.pcd .ply .bin, images, camera / extrinsic files)")
+  auto* cmd = app.add_subcommand("info", "Describe point clouds, images, camera and extrinsic files, and recordings");
+  cmd->add_option("files", options->files, "Files to describe (.pcd .ply .bin, images, camera / extrinsic files, .bag .mcap .db3 or a ROS 2 bag directory)")
       ->required();
   cmd->add_option("--bin-fields", options->bin_fields,
                   "Float32 fields of a raw .bin, e.g. x,y,z,intensity,ring (_ skips one); default KITTI x,y,z,intensity");

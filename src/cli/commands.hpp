@@ -10,5 +10,6 @@ void addSimulateCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
+void addExtractCommand(CLI::App& app);
 
 }  // namespace raves::cli

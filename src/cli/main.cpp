@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   raves::cli::addCalibrateCommand(app);
   raves::cli::addEvaluateCommand(app);
   raves::cli::addReportCommand(app);
+  raves::cli::addExtractCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
