@@ -19,7 +19,7 @@ if(RAVES_SANITIZE)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d dnn)
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -48,12 +48,13 @@ raves_module(io DEPS raves_core PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohm
 raves_module(render DEPS raves_core PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
 raves_module(sim DEPS raves_core raves_io raves_render PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json TBB::tbb)
 raves_module(features DEPS raves_core PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb nanoflann::nanoflann)
+raves_module(matching DEPS raves_core raves_render PRIVATE_DEPS ${OpenCV_LIBS})
 raves_module(calib DEPS raves_core raves_render raves_features PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
 raves_module(eval DEPS raves_core raves_render raves_calib PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 raves_module(report DEPS raves_core raves_io raves_calib raves_eval PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json yaml-cpp)
 
 add_library(raves INTERFACE)
-target_link_libraries(raves INTERFACE raves_core raves_io raves_render raves_features raves_sim raves_calib raves_eval raves_report)
+target_link_libraries(raves INTERFACE raves_core raves_io raves_render raves_features raves_matching raves_sim raves_calib raves_eval raves_report)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(raves-calib ${cli_sources})

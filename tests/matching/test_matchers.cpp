@@ -1,0 +1,120 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+
+#include "raves/core/error.hpp"
+#include "raves/matching/feature_matcher.hpp"
+#include "raves/matching/xfeat_matcher.hpp"
+#include "test_support.hpp"
+
+using namespace raves;
+
+namespace {
+
+/// Blurred blobs of random grey: texture every detector finds, with no value 0 (which would mean "no return").
+ImageU8 blobImage(int w, int h, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  ImageF field(w, h);
+  for (int k = 0; k < 400; ++k) {
+    const float cx = u(rng) * w, cy = u(rng) * h, r = 3.0f + 12.0f * u(rng), a = u(rng) - 0.5f;
+    for (int y = std::max(0, int(cy - 3 * r)); y < std::min(h, int(cy + 3 * r)); ++y)
+      for (int x = std::max(0, int(cx - 3 * r)); x < std::min(w, int(cx + 3 * r)); ++x)
+        field.at(x, y) += a * std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy)) / (2 * r * r));
+  }
+  ImageU8 image(w, h);
+  for (std::size_t i = 0; i < image.data.size(); ++i)
+    image.data[i] = std::uint8_t(std::clamp(128.0f + 120.0f * field.data[i], 1.0f, 255.0f));
+  return image;
+}
+
+ImageU8 shifted(const ImageU8& image, int dx, int dy) {
+  ImageU8 out(image.width, image.height, 1, 128);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (image.contains(x - dx, y - dy)) out.at(x, y) = image.at(x - dx, y - dy);
+  return out;
+}
+
+/// Of the matches, how many move by (dx, dy) within a pixel.
+int consistentWithShift(const std::vector<ImageMatch>& matches, float dx, float dy) {
+  return int(std::count_if(matches.begin(), matches.end(), [&](const ImageMatch& m) {
+    return (m.camera_pixel - m.lidar_pixel - Eigen::Vector2f(dx, dy)).norm() < 1.0f;
+  }));
+}
+
+std::vector<FeatureMatcherOptions> everyFeatureMatcher() {
+  std::vector<FeatureMatcherOptions> all;
+  for (auto detector : {FeatureDetector::Sift, FeatureDetector::Orb, FeatureDetector::Akaze})
+    for (auto preprocess : {FeaturePreprocess::None, FeaturePreprocess::GradientMagnitude, FeaturePreprocess::LocalContrast}) {
+      FeatureMatcherOptions o;
+      o.detector = detector;
+      o.preprocess = preprocess;
+      all.push_back(o);
+    }
+  return all;
+}
+
+std::optional<std::filesystem::path> xfeatModel() {
+  const auto data = test::sharedData();
+  if (!data) return std::nullopt;
+  const auto model = *data / ".." / "models" / "xfeat" / "xfeat.onnx";
+  if (!std::filesystem::exists(model)) return std::nullopt;
+  return model;
+}
+
+}  // namespace
+
+TEST(FeatureMatcher, EveryVariantFindsAShiftedCopy) {
+  const ImageU8 a = blobImage(320, 240, 4);
+  const ImageU8 b = shifted(a, 17, -9);
+  for (const auto& options : everyFeatureMatcher()) {
+    const FeatureMatcher matcher(options);
+    const auto matches = matcher.match(a, b);
+    ASSERT_GE(matches.size(), 20u) << matcher.name();
+    // Mutual, ratio-tested matches on an exact copy are nearly all right.
+    EXPECT_GE(consistentWithShift(matches, 17, -9), int(0.9 * matches.size())) << matcher.name();
+  }
+}
+
+TEST(FeatureMatcher, EmptyAndFeaturelessImagesGiveNoMatches) {
+  const ImageU8 texture = blobImage(200, 150, 2);
+  const ImageU8 flat(200, 150, 1, 90);
+  const ImageU8 no_returns(200, 150, 1, 0);
+  for (const auto& options : everyFeatureMatcher()) {
+    const FeatureMatcher matcher(options);
+    EXPECT_TRUE(matcher.match(ImageU8(), texture).empty()) << matcher.name();
+    EXPECT_TRUE(matcher.match(texture, ImageU8()).empty()) << matcher.name();
+    EXPECT_TRUE(matcher.match(flat, flat).empty()) << matcher.name();
+    EXPECT_TRUE(matcher.match(no_returns, texture).empty()) << matcher.name();  // 0 is "no return"
+  }
+}
+
+TEST(FeatureMatcher, ColourImagesAreRejected) {
+  EXPECT_THROW(FeatureMatcher().match(ImageU8(10, 10, 3), ImageU8(10, 10, 1)), std::invalid_argument);
+}
+
+TEST(FeatureMatcher, NamesSayDetectorAndPreprocessing) {
+  FeatureMatcherOptions o;
+  o.detector = FeatureDetector::Orb;
+  o.preprocess = FeaturePreprocess::LocalContrast;
+  EXPECT_EQ(FeatureMatcher(o).name(), "orb-contrast");
+}
+
+TEST(XFeatMatcher, AMissingModelIsAnInputError) {
+  EXPECT_THROW(XFeatMatcher("/nonexistent/xfeat.onnx"), InputError);
+}
+
+TEST(XFeatMatcher, FindsAShiftedCopy) {
+  const auto model = xfeatModel();
+  if (!model) GTEST_SKIP() << "../shared/models/xfeat/xfeat.onnx is absent: skipped";
+  const XFeatMatcher matcher(model->string());
+  const ImageU8 a = blobImage(640, 480, 6);
+  const auto matches = matcher.match(a, shifted(a, 24, 16));
+  ASSERT_GE(matches.size(), 50u);
+  EXPECT_GE(consistentWithShift(matches, 24, 16), int(0.8 * matches.size()));
+  EXPECT_TRUE(matcher.match(ImageU8(640, 480, 1, 0), a).empty());
+  EXPECT_TRUE(matcher.match(a, ImageU8()).empty());
+}
