@@ -100,8 +100,9 @@ Eigen::Isometry3d transformFromJson(const nlohmann::json& j) {
 std::vector<Case> realCases(const std::filesystem::path& dir) {
   std::ifstream in(dir / "cases.json");
   if (!in) return {};
+  const nlohmann::json document = nlohmann::json::parse(in);
   std::vector<Case> cases;
-  for (const auto& c : nlohmann::json::parse(in)["cases"]) {
+  for (const auto& c : document["cases"]) {
     const std::string id = c["id"];
     if (c.value("cropped_with_ground_truth", false)) continue;
     if (id.rfind("kitti-train", 0) != 0 && id.rfind("nuscenes", 0) != 0) continue;
