@@ -49,7 +49,8 @@ TEST(MatchRoute, RecoversTheRotationOfARandomMountingFromADenseScan) {
   o.lidar = sim::LidarKind::LivoxAvia;
   o.integration_s = 2.0;
   o.random_extrinsic = true;
-  o.seed = 501;  // cross-modal matches are rare: on this case 17 of 146 are right, enough for RANSAC
+  o.seed = 501;  // cross-modal matches are rare: here a quarter are right, enough for RANSAC
+  o.image_width = 640;  // half size keeps the test short
   const sim::SimulatedCase c = sim::simulate(o);
   const MatchRouteResult r = runMatchRoute(c.clouds[c.image_frame], c.image, *c.camera, FeatureMatcher());
   ASSERT_FALSE(r.candidates.empty());

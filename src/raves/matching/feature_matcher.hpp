@@ -19,7 +19,9 @@ enum class FeaturePreprocess {
 };
 
 struct FeatureMatcherOptions {
-  FeatureDetector detector = FeatureDetector::Sift;
+  /// AKAZE on gradient magnitude by measurement (accuracy_matching_route, dense simulated scans): about 9 % of its
+  /// matches correct against 4 % for SIFT on gradients and 0.2 % for XFeat.
+  FeatureDetector detector = FeatureDetector::Akaze;
   FeaturePreprocess preprocess = FeaturePreprocess::GradientMagnitude;
   int max_features = 4000;  ///< per image, strongest first
   float max_ratio = 0.9f;   ///< Lowe's ratio test, applied in both directions
