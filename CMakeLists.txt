@@ -50,10 +50,11 @@ raves_module(sim DEPS raves_core raves_io raves_render PRIVATE_DEPS ${OpenCV_LIB
 raves_module(features DEPS raves_core PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb nanoflann::nanoflann)
 raves_module(calib DEPS raves_core raves_render raves_features PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
 raves_module(eval DEPS raves_core raves_render raves_calib PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+raves_module(mapping DEPS raves_core PRIVATE_DEPS TBB::tbb nanoflann::nanoflann nlohmann_json::nlohmann_json)
 raves_module(report DEPS raves_core raves_io raves_calib raves_eval PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json yaml-cpp)
 
 add_library(raves INTERFACE)
-target_link_libraries(raves INTERFACE raves_core raves_io raves_render raves_features raves_sim raves_calib raves_eval raves_report)
+target_link_libraries(raves INTERFACE raves_core raves_io raves_render raves_features raves_sim raves_calib raves_eval raves_report raves_mapping)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(raves-calib ${cli_sources})

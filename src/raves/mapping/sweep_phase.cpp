@@ -1,0 +1,25 @@
+#include "raves/mapping/sweep_phase.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace raves::mapping {
+
+std::vector<double> sweepPhases(const PointCloud& cloud, const SweepTiming& timing) {
+  std::vector<double> phase(cloud.size());
+  if (cloud.hasTime()) {
+    const double first = *std::min_element(cloud.time.begin(), cloud.time.end());
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      phase[i] = std::clamp((cloud.time[i] - first) / timing.period_s - 0.5, -0.5, 0.5);
+    return phase;
+  }
+  // Azimuth pi (facing backwards) at the start, decreasing through 0 (forwards) at mid-sweep.
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3f& p = cloud.points[i];
+    phase[i] = 0.5 - (std::numbers::pi - std::atan2(double(p.y()), double(p.x()))) / (2 * std::numbers::pi);
+  }
+  return phase;
+}
+
+}  // namespace raves::mapping
