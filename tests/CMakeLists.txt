@@ -17,8 +17,8 @@ foreach(dir ${test_dirs})
       target_link_libraries(test_${dir} PRIVATE raves raves_test_support GTest::gtest_main ${OpenCV_LIBS}
                             nlohmann_json::nlohmann_json)
       add_dependencies(test_${dir} raves-calib)
-      # Whole-pipeline tests take minutes under the sanitizers, which skip the "slow" label.
-      if(dir STREQUAL "pipeline")
+      # Whole-pipeline and full-length mapping tests take minutes under the sanitizers, which skip the "slow" label.
+      if(dir STREQUAL "pipeline" OR dir STREQUAL "mapping_slow")
         gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
       else()
         gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60)

@@ -5,7 +5,9 @@
 #include <memory>
 #include <optional>
 
+#include "cloud_inputs.hpp"
 #include "commands.hpp"
+#include "dense_cloud.hpp"
 #include "progress.hpp"
 #include "raves/calib/calibrate.hpp"
 #include "raves/core/error.hpp"
@@ -26,21 +28,18 @@ namespace {
 struct CalibrateArgs {
   std::vector<std::string> clouds;
   std::string image, camera, out, initial, bin_fields;
-  bool no_distribution_weights = false;
-  int threads = 0;
+  bool no_distribution_weights = false, local_map = false;
+  int threads = 0, image_sweep = -1;
   double min_range = 0.5, max_range = 120.0;
 };
 
-PointCloud loadMerged(const std::vector<std::string>& paths, const CloudReadOptions& read) {
-  PointCloud merged;
-  for (const auto& path : paths) {
-    CloudReadReport report;
-    PointCloud cloud = readPointCloud(path, read, &report);
-    if (report.dropped_non_finite > 0)
-      spdlog::info("{}: dropped {} non-finite points", path, report.dropped_non_finite);
-    merged.append(cloud);
-  }
-  return merged;
+// Several clouds: the scans of a static rig (accumulated) or, with --local-map, the sweeps of a moving one.
+PointCloud loadEvidence(const CalibrateArgs& args, const CloudReadOptions& read) {
+  const std::vector<PointCloud> clouds = readClouds(expandCloudArguments(args.clouds), read);
+  if (!args.local_map) return accumulateScans(clouds);
+  mapping::LocalMapOptions options;
+  if (args.image_sweep >= 0) options.reference_sweep = args.image_sweep;
+  return buildMap(clouds, options).cloud;
 }
 
 void run(const CalibrateArgs& args) {
@@ -49,7 +48,7 @@ void run(const CalibrateArgs& args) {
 
   CloudReadOptions read;
   if (!args.bin_fields.empty()) read.bin_fields = parseBinFields(args.bin_fields);
-  const PointCloud cloud = loadMerged(args.clouds, read);
+  const PointCloud cloud = loadEvidence(args, read);
   const ImageU8 image = readImage(args.image);
   const auto camera = readCamera(args.camera, ImageSize{image.width, image.height});
   checkImageMatchesCamera(args.image, {image.width, image.height}, *camera);
@@ -90,9 +89,16 @@ void addCalibrateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("calibrate", "Find T_camera_lidar from a point cloud and an image, with no target "
                                               "and no initial guess");
   cmd->add_option("--cloud", args->clouds,
-                  "Point cloud file (.pcd, .ply, KITTI .bin); repeat for several scans of a static rig, which are "
-                  "merged")
+                  "Point cloud file (.pcd, .ply, KITTI .bin), directory or glob; repeat for several scans of a static "
+                  "rig, which are merged without what moved between them")
       ->required();
+  auto* local_map = cmd->add_flag("--local-map", args->local_map,
+                                  "The clouds are consecutive sweeps of a moving rig: deskew, register and merge them "
+                                  "into a local map first");
+  cmd->add_option("--image-sweep", args->image_sweep,
+                  "With --local-map: the sweep taken with the image, counting from 0 (default: count / 2)")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(local_map);
   cmd->add_option("--image", args->image, "Camera image (any format OpenCV reads)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--camera", args->camera,
                   "Camera intrinsics: ROS camera_info YAML, OpenCV YAML, JSON or KITTI calibration text")

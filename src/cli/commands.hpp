@@ -9,5 +9,6 @@ void addProjectCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
+void addMapCommand(CLI::App& app);
 
 }  // namespace raves::cli

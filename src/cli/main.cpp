@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   raves::cli::addSimulateCommand(app);
   raves::cli::addCalibrateCommand(app);
   raves::cli::addEvaluateCommand(app);
+  raves::cli::addMapCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -38,8 +38,9 @@ struct PlaneMap::Impl {
       std::vector<std::uint32_t> idx(k);
       std::vector<float> d2(k);
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        const std::size_t found = tree->knnSearch(points[i].data(), k, idx.data(), d2.data());
-        if (found < k || d2[found - 1] > max_d2) continue;
+        std::size_t found = tree->knnSearch(points[i].data(), k, idx.data(), d2.data());
+        while (found > 0 && d2[found - 1] > max_d2) --found;  // nearest first
+        if (found < 5) continue;
         Eigen::Vector3d mean = Eigen::Vector3d::Zero();
         for (std::size_t j = 0; j < found; ++j) mean += points[idx[j]].cast<double>();
         mean /= double(found);
@@ -50,7 +51,7 @@ struct PlaneMap::Impl {
         }
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
         const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
-        if (!(lambda(1) > 0) || lambda(0) > options.max_thickness * lambda(1)) continue;
+        if (!(lambda(1) > options.min_spread * lambda(2)) || lambda(0) > options.max_thickness * lambda(1)) continue;
         normals[i] = eig.eigenvectors().col(0).normalized().cast<float>();
       }
     });

@@ -9,9 +9,12 @@
 namespace raves::mapping {
 
 struct PlaneFitOptions {
-  int neighbours = 8;
-  float max_radius_m = 1.0f;  ///< neighbours farther than this are not fitted
+  int neighbours = 12;
+  float max_radius_m = 1.5f;  ///< neighbours farther than this are not fitted
   float max_thickness = 0.1f;  ///< reject non-planar patches: smallest / middle eigenvalue ratio above this
+  /// Reject (nearly) collinear neighbours, which fix no normal: middle / largest eigenvalue ratio below this.
+  /// A spinning LiDAR's neighbours often lie on one ring.
+  float min_spread = 0.05f;
 };
 
 struct MapPlane {

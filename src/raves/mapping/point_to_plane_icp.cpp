@@ -23,7 +23,7 @@ struct NormalEquations {
 
 // Residual n . (T p - q) with the left perturbation T <- exp(d) T: d r / d d = [(T p) x n, n].
 NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const PlaneMap& target, const Eigen::Isometry3d& T,
-                          float max_distance, double huber) {
+                          float max_distance, double scale) {
   const Eigen::Isometry3f Tf = T.cast<float>();
   return tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, source.size(), 1024), NormalEquations{},
@@ -36,7 +36,7 @@ NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const Plan
           const double residual = n.dot(pd - plane->point.cast<double>());
           Vector6d J;
           J << pd.cross(n), n;
-          const double w = std::abs(residual) <= huber ? 1.0 : huber / std::abs(residual);
+          const double u = residual / scale, w = 1.0 / ((1 + u * u) * (1 + u * u));  // Geman-McClure
           acc.H.noalias() += w * J * J.transpose();
           acc.g.noalias() += w * residual * J;
           acc.squared += residual * residual;
@@ -59,7 +59,7 @@ IcpResult alignPointToPlane(const std::vector<Eigen::Vector3f>& source, const Pl
   constexpr std::size_t kMinCorrespondences = 30;
   for (const float max_distance : options.max_distances_m) {
     for (int it = 0; it < options.max_iterations; ++it) {
-      const NormalEquations eq = linearise(source, target, result.T_target_source, max_distance, options.huber_m);
+      const NormalEquations eq = linearise(source, target, result.T_target_source, max_distance, options.robust_scale_m);
       result.correspondences = eq.count;
       result.rms_m = eq.count ? std::sqrt(eq.squared / double(eq.count)) : 0.0;
       ++result.iterations;

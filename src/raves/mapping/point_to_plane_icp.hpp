@@ -1,6 +1,7 @@
 #pragma once
 // Point-to-plane ICP: the rigid transform that puts source points onto the local planes of a PlaneMap,
-// by Gauss-Newton on the signed point-to-plane distances with a robust (Huber) weight, over a schedule of
+// by Gauss-Newton on the signed point-to-plane distances with a robust (Geman-McClure) weight, which lets
+// points off the map's planes (corners, foliage, what moved) fade out entirely, over a schedule of
 // shrinking correspondence distances (coarse capture first, fine alignment last).
 #include <Eigen/Geometry>
 #include <vector>
@@ -12,7 +13,7 @@ namespace raves::mapping {
 struct IcpOptions {
   std::vector<float> max_distances_m = {1.0f, 0.5f, 0.25f};  ///< one stage each, in order
   int max_iterations = 30;   ///< per stage
-  double huber_m = 0.05;     ///< residuals beyond this weigh less
+  double robust_scale_m = 0.05;  ///< residuals beyond this weigh less and less
   double converged_step = 1e-6;  ///< stop a stage when the update (rad and m) is smaller
 };
 
