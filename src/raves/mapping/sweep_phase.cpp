@@ -20,7 +20,7 @@ std::vector<double> sweepPhases(const PointCloud& cloud, const SweepTiming& timi
   // Azimuth pi (facing backwards) at the start, decreasing through 0 (forwards) at mid-sweep.
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3f& p = cloud.points[i];
-    phase[i] = 0.5 - (std::numbers::pi - std::atan2(double(p.y()), double(p.x()))) / (2 * std::numbers::pi);
+    phase[i] = (std::numbers::pi - std::atan2(double(p.y()), double(p.x()))) / (2 * std::numbers::pi) - 0.5;
   }
   return phase;
 }
