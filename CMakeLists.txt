@@ -58,11 +58,12 @@ raves_module(calib DEPS raves_core raves_render raves_features PRIVATE_DEPS ${Op
 raves_module(eval DEPS raves_core raves_render raves_calib PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 raves_module(bag DEPS raves_core raves_io PRIVATE_DEPS ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json SQLite::SQLite3 BZip2::BZip2 PkgConfig::LZ4
              PkgConfig::ZSTD)
+raves_module(mapping DEPS raves_core PRIVATE_DEPS TBB::tbb nanoflann::nanoflann nlohmann_json::nlohmann_json)
 raves_module(report DEPS raves_core raves_io raves_calib raves_eval PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json yaml-cpp)
 
 add_library(raves INTERFACE)
 target_link_libraries(raves INTERFACE raves_core raves_io raves_render raves_features raves_matching raves_sim raves_calib raves_eval
-                      raves_report raves_bag)
+                      raves_report raves_bag raves_mapping)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(raves-calib ${cli_sources})

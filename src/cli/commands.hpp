@@ -11,5 +11,6 @@ void addCalibrateCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
 void addExtractCommand(CLI::App& app);
+void addMapCommand(CLI::App& app);
 
 }  // namespace raves::cli

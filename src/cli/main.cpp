@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   raves::cli::addEvaluateCommand(app);
   raves::cli::addReportCommand(app);
   raves::cli::addExtractCommand(app);
+  raves::cli::addMapCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
