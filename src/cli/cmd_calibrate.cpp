@@ -119,8 +119,7 @@ void addCalibrateCommand(CLI::App& app) {
                                               "and no initial guess");
   cmd->add_option("--cloud", args->clouds,
                   "Point cloud file (.pcd, .ply, KITTI .bin), directory or glob; repeat for several scans of a static "
-                  "rig, which are merged without what moved between them")
-      ->required();
+                  "rig, which are merged without what moved between them");
   auto* local_map = cmd->add_flag("--local-map", args->local_map,
                                   "The clouds are consecutive sweeps of a moving rig: deskew, register and merge them "
                                   "into a local map first");
