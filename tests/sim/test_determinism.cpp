@@ -1,5 +1,7 @@
-// The same options and seed give the same case, bit for bit; another seed gives another case.
+// The same options and seed give the same case, bit for bit, on any number of threads; another seed gives
+// another case.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include "raves/sim/case_writer.hpp"
 #include "raves/sim/simulation.hpp"
@@ -33,6 +35,19 @@ TEST(Determinism, SameSeedSameCase) {
   EXPECT_EQ(a.image.data, b.image.data);
   EXPECT_EQ(manifestJson(a), manifestJson(b));
   EXPECT_TRUE(a.T_camera_lidar.isApprox(b.T_camera_lidar, 0.0));
+}
+
+TEST(Determinism, SameBytesOnOneThreadAndOnMany) {
+  SimulationOptions o = smallCase(9);
+  o.lidar = LidarKind::LivoxAvia;  // footprint rays and a second scan pattern
+  o.scene = SceneKind::Indoor;     // lamps: several shadow rays per pixel
+  const SimulatedCase many = simulate(o);
+  const SimulatedCase one = [&] {
+    const tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+    return simulate(o);
+  }();
+  EXPECT_TRUE(sameClouds(one, many));
+  EXPECT_EQ(one.image.data, many.image.data);
 }
 
 TEST(Determinism, OtherSeedOtherCase) {

@@ -1,70 +1,87 @@
 #include "raves/sim/camera_sim.hpp"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
 #include "raves/core/error.hpp"
-#include "raves/sim/random.hpp"
+#include "raves/sim/bearing_grid.hpp"
+#include "raves/sim/sensor_response.hpp"
+#include "raves/sim/shading.hpp"
 
 namespace raves::sim {
 namespace {
 
-using V3 = Eigen::Vector3f;
+// Rays through pixel positions, shaded.
+class PixelSampler {
+ public:
+  PixelSampler(const RayCaster& caster, const CameraModel& camera, const Eigen::Isometry3d& T_world_camera, double time)
+      : caster_(caster), bearings_(camera), R_(T_world_camera.linear().cast<float>()),
+        origin_(T_world_camera.translation().cast<float>()), time_(float(time)) {}
 
-constexpr int kSky = -1;       // primitive id of rays that hit nothing
-constexpr int kOutside = -2;   // pixels the lens does not image (outside a fisheye's circle)
+  Sample operator()(double x, double y, ShadowHints& hints, const Sample* reuse = nullptr) const {
+    const auto bearing = bearings_(x, y);
+    if (!bearing) return {};
+    return shade(caster_, {origin_, R_ * *bearing, time_}, hints, reuse);  // unit: R_ is a rotation
+  }
+  const Scene& scene() const { return caster_.scene(); }
 
-struct Sample {
-  V3 radiance;
-  int id;
+ private:
+  const RayCaster& caster_;
+  const BearingGrid bearings_;
+  const Eigen::Matrix3f R_;
+  const Eigen::Vector3f origin_;
+  const float time_;
 };
 
-V3 skyRadiance(const Scene& scene, const V3& d) {
-  if (!scene.has_sky) return V3::Zero();
-  const float up = std::clamp(d.z(), -1.0f, 1.0f);
-  const V3 horizon(0.85f, 0.88f, 0.92f), zenith(0.25f, 0.42f, 0.85f);
-  V3 c = up > 0 ? V3(horizon + (zenith - horizon) * std::pow(up, 0.6f)) : V3(horizon * 0.8f);
-  if (up > 0.02f) {  // clouds on a plane high above: noise in the ray's intersection with it
-    const float n = fractalNoise(scene.sky_seed, d.x() / up * 0.8f, d.y() / up * 0.8f);
-    const float cover = std::clamp((n - 0.5f) * 3.0f, 0.0f, 1.0f);
-    c = c + (V3(1.0f, 1.0f, 1.0f) - c) * cover;
-  }
-  if (scene.has_sun) c += scene.sun_colour * 2.0f * std::pow(std::max(0.0f, d.dot(scene.sun_direction)), 2000.0f);
-  return c * 1.1f;
+// Auto-exposure: the log-average luminance of every 97th pixel maps to mid-grey, as a camera's metering would.
+float meteredExposure(const PixelSampler& sample, int width, int height, double exposure_ev) {
+  constexpr std::size_t kStride = 97;
+  std::vector<float> metered((std::size_t(width) * height + kStride - 1) / kStride);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, metered.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    ShadowHints hints(sample.scene());
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const std::size_t pixel = i * kStride;
+      const Sample s = sample(double(pixel % width), double(pixel / width), hints);
+      metered[i] = s.id == kOutside ? std::numeric_limits<float>::quiet_NaN() : std::log(1e-4f + luminance(s.radiance));
+    }
+  });
+  double log_sum = 0;
+  std::size_t count = 0;
+  for (const float m : metered)  // in order, so that the sum does not depend on the schedule
+    if (!std::isnan(m)) log_sum += m, ++count;
+  return float(0.09 / std::exp(count ? log_sum / double(count) : 0.0) * std::exp2(exposure_ev));
 }
 
-Sample shade(const RayCaster& caster, const Ray& ray) {
-  const Scene& scene = caster.scene();
-  const auto hit = caster.intersect(ray);
-  if (!hit) return {skyRadiance(scene, ray.direction), kSky};
-  const SurfaceSample s = sampleMaterial(scene.materials[hit->material], hit->uv.x(), hit->uv.y());
-  const V3 p = ray.origin + hit->distance * ray.direction + hit->normal * 1e-3f;
-  const V3& n = hit->normal;
-  V3 irradiance = scene.ambient * (0.65f + 0.35f * n.z());
-  if (scene.has_sun) {
-    const float c = n.dot(scene.sun_direction);
-    if (c > 0 && !caster.occluded({p, scene.sun_direction, ray.time}, 1e4f)) irradiance += scene.sun_colour * c;
+// A pixel's radiance: its centre sample, or on edges (a neighbour shows another primitive, another set of lights
+// or a strong change of brightness) the mean of 2 x 2 sub-samples. `at` gives the centre samples of the pixel
+// and its four neighbours; sub-samples reuse the pixel's lighting when all five are lit alike.
+template <typename CentreSample>
+Eigen::Vector3f pixelRadiance(const PixelSampler& sample, int x, int y, int width, int height, const CentreSample& at,
+                              ShadowHints& hints) {
+  const Sample& c = at(x, y);
+  if (c.id == kOutside) return c.radiance;
+  bool edge = false, uniformly_lit = true;
+  const float lc = luminance(c.radiance);
+  for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+    const int nx = x + dx, ny = y + dy;
+    if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+    const Sample& n = at(nx, ny);
+    const float ln = luminance(n.radiance);
+    uniformly_lit = uniformly_lit && n.lit == c.lit;
+    edge = edge || n.id != c.id || n.lit != c.lit || std::max(lc, ln) > 1.3f * std::min(lc, ln) + 1e-3f;
   }
-  for (const PointLight& light : scene.lights) {
-    V3 to = light.position - p;
-    const float d2 = to.squaredNorm(), d = std::sqrt(d2);
-    to /= d;
-    const float c = n.dot(to);
-    if (c > 0 && !caster.occluded({p, to, ray.time}, d)) irradiance += light.power * (c / std::max(d2, 0.05f));
-  }
-  V3 radiance = s.albedo.cwiseProduct(irradiance);
-  if (scene.has_sky) {  // haze: distant things fade towards the horizon colour
-    const float haze = 1.0f - std::exp(-hit->distance / 400.0f);
-    radiance += (skyRadiance(scene, ray.direction) * 0.8f - radiance) * haze;
-  }
-  return {radiance, hit->primitive};
+  if (!edge) return c.radiance;
+  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+  for (double oy : {-0.25, 0.25})
+    for (double ox : {-0.25, 0.25}) sum += sample(x + ox, y + oy, hints, uniformly_lit ? &c : nullptr).radiance;
+  return 0.25f * sum;
 }
-
-float luminance(const V3& c) { return 0.2126f * c.x() + 0.7152f * c.y() + 0.0722f * c.z(); }
 
 }  // namespace
 
@@ -110,74 +127,23 @@ std::unique_ptr<CameraModel> makeCamera(CameraKind kind, double image_scale, std
 ImageU8 renderImage(const RayCaster& caster, const CameraModel& camera, const Eigen::Isometry3d& T_world_camera,
                     const CameraSimOptions& options) {
   const int W = camera.width(), H = camera.height();
-  const Eigen::Matrix3f R = T_world_camera.linear().cast<float>();
-  const V3 origin = T_world_camera.translation().cast<float>();
-  const float time = float(options.time);
-  auto sampleAt = [&](double x, double y) -> Sample {
-    const auto bearing = camera.unproject(Eigen::Vector2d(x, y));
-    if (!bearing) return {V3::Zero(), kOutside};
-    return shade(caster, {origin, (R * bearing->cast<float>()).normalized(), time});
-  };
-
-  // Pass 1: one ray per pixel centre.
-  std::vector<Sample> first(std::size_t(W) * H);
-  tbb::parallel_for(0, H, [&](int y) {
-    for (int x = 0; x < W; ++x) first[std::size_t(y) * W + x] = sampleAt(x, y);
-  });
-
-  // Auto-exposure: the log-average luminance maps to mid-grey, as a camera's metering would.
-  double log_sum = 0;
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < first.size(); i += 97) {
-    if (first[i].id == kOutside) continue;
-    log_sum += std::log(1e-4 + luminance(first[i].radiance));
-    ++count;
-  }
-  const float exposure = float(0.09 / std::exp(count ? log_sum / double(count) : 0.0) * std::exp2(options.exposure_ev));
-
-  // Pass 2: supersample edges, then expose, vignette, add noise and quantise.
+  const PixelSampler sample(caster, camera, T_world_camera, options.time);
+  const SensorResponse sensor(camera, options, meteredExposure(sample, W, H, options.exposure_ev));
+  // Bands of rows, each with a buffer of pixel-centre samples one row larger on both sides, so that the
+  // samples of a 24-megapixel image are never all held at once.
   ImageU8 image(W, H, 3);
-  const double cx = 0.5 * (W - 1), cy = 0.5 * (H - 1), rmax2 = cx * cx + cy * cy;
-  const float vignette_strength = camera.name() == "fisheye" ? 0.45f : 0.3f;
-  tbb::parallel_for(0, H, [&](int y) {
-    for (int x = 0; x < W; ++x) {
-      const Sample& c = first[std::size_t(y) * W + x];
-      V3 radiance = c.radiance;
-      if (c.id != kOutside) {
-        bool edge = false;
-        const float lc = luminance(c.radiance);
-        for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
-          const int nx = x + dx, ny = y + dy;
-          if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
-          const Sample& n = first[std::size_t(ny) * W + nx];
-          const float ln = luminance(n.radiance);
-          if (n.id != c.id || std::max(lc, ln) > 1.3f * std::min(lc, ln) + 1e-3f) {
-            edge = true;
-            break;
-          }
-        }
-        if (edge) {
-          radiance = V3::Zero();
-          for (double oy : {-0.25, 0.25})
-            for (double ox : {-0.25, 0.25}) radiance += 0.25f * sampleAt(x + ox, y + oy).radiance;
-        }
-      }
-      float gain = exposure;
-      if (options.vignetting) {
-        const double r2 = ((x - cx) * (x - cx) + (y - cy) * (y - cy)) / rmax2;
-        gain *= float(1.0 - vignette_strength * r2);
-      }
-      const std::uint64_t h = hash64(options.seed, std::uint64_t(y) * W + x);
-      for (int k = 0; k < 3; ++k) {
-        float v = radiance[k] * gain;
-        if (options.noise) {  // shot noise grows with the signal, read noise is constant
-          v += float(std::sqrt(std::max(v, 0.0f) * 0.0015f + 0.0025f * 0.0025f) * toGaussian(hash64(h, k)));
-        }
-        v = std::clamp(v, 0.0f, 1.0f);
-        const float encoded = std::pow(v, 1.0f / 2.2f);  // display gamma
-        image.at(x, y, 2 - k) = std::uint8_t(std::lround(encoded * 255.0f));  // BGR
-      }
-    }
+  constexpr int kBand = 64;
+  tbb::enumerable_thread_specific<std::vector<Sample>> buffers;
+  tbb::parallel_for(0, (H + kBand - 1) / kBand, [&](int band) {
+    const int y0 = band * kBand, y1 = std::min(H, y0 + kBand), top = std::max(0, y0 - 1), bottom = std::min(H, y1 + 1);
+    std::vector<Sample>& centres = buffers.local();
+    centres.resize(std::size_t(bottom - top) * W);
+    const auto at = [&](int x, int y) -> Sample& { return centres[std::size_t(y - top) * W + x]; };
+    ShadowHints hints(caster.scene());
+    for (int y = top; y < bottom; ++y)
+      for (int x = 0; x < W; ++x) at(x, y) = sample(x, y, hints);
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < W; ++x) sensor(x, y, pixelRadiance(sample, x, y, W, H, at, hints), &image.at(x, y, 0));
   });
   return image;
 }

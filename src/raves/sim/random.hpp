@@ -26,6 +26,13 @@ inline double toGaussian(std::uint64_t h) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
+/// Nearly standard normal from one hash, cheaply: the sum of its four 16-bit parts as uniforms (Irwin-Hall),
+/// scaled to unit variance. Bounded by +-3.46: for pixel noise, where millions are drawn and tails do not matter.
+inline float toNearGaussian(std::uint64_t h) {
+  const std::uint64_t sum = (h & 0xffff) + ((h >> 16) & 0xffff) + ((h >> 32) & 0xffff) + (h >> 48);
+  return ((float(sum) + 2.0f) * (1.0f / 65536.0f) - 2.0f) * 1.7320508f;  // parts centred on (k + 1/2) / 2^16
+}
+
 /// A sequential generator for layout decisions.
 class Rng {
  public:

@@ -2,243 +2,265 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+
+#include "raves/sim/primitive_intersection.hpp"
 
 namespace raves::sim {
 namespace {
 
-// Hit in the primitive's local frame: distance, local normal (unnormalised), uv.
-struct LocalHit {
-  float t;
-  Eigen::Vector3f normal;
-  Eigen::Vector2f uv;
+constexpr int kBins = 16;
+constexpr std::uint32_t kMaxLeaf = 4;
+constexpr std::uint32_t kLargestSetApart = 8;  // size splits try setting apart the 1..8 largest primitives
+constexpr int kSurfaceAreaDepth = 64;          // below this depth splits are balanced, which bounds the depth
+constexpr int kStackSize = 128;
+constexpr float kNodeCost = 0.5f;  // one box test, in units of one primitive test
+constexpr float kMiss = std::numeric_limits<float>::infinity();
+
+struct Box {
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
+  void grow(const Box& b) {
+    lo = lo.cwiseMin(b.lo);
+    hi = hi.cwiseMax(b.hi);
+  }
+  void grow(const Eigen::Vector3f& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  float halfArea() const {
+    const Eigen::Vector3f e = (hi - lo).cwiseMax(0.0f);
+    return e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
+  }
 };
-
-bool inArc(const Primitive& p, float x, float y) {
-  if (p.arc_end - p.arc_begin >= 6.2831f) return true;
-  const float a = std::atan2(y, x);
-  return a >= p.arc_begin && a <= p.arc_end;
-}
-
-bool intersectLocal(const Primitive& p, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tmin, float tmax,
-                    LocalHit& out) {
-  const Eigen::Vector3f& s = p.size;
-  switch (p.shape) {
-    case Shape::Quad: {
-      if (std::abs(d.z()) < 1e-12f) return false;
-      const float t = -o.z() / d.z();
-      if (!(t > tmin && t < tmax)) return false;
-      const float x = o.x() + t * d.x(), y = o.y() + t * d.y();
-      if (std::abs(x) > s.x() || std::abs(y) > s.y()) return false;
-      out = {t, Eigen::Vector3f(0, 0, 1), Eigen::Vector2f(x, y)};
-      return true;
-    }
-    case Shape::Box: {
-      float t0 = -1e30f, t1 = 1e30f;
-      int axis0 = 0, axis1 = 0;
-      for (int k = 0; k < 3; ++k) {
-        const float inv = 1.0f / d[k];
-        float a = (-s[k] - o[k]) * inv, b = (s[k] - o[k]) * inv;
-        if (a > b) std::swap(a, b);
-        if (a > t0) t0 = a, axis0 = k;
-        if (b < t1) t1 = b, axis1 = k;
-      }
-      if (t0 > t1) return false;
-      float t;
-      int axis;
-      if (t0 > tmin) t = t0, axis = axis0;
-      else t = t1, axis = axis1;  // from inside: the far wall
-      if (!(t > tmin && t < tmax)) return false;
-      const Eigen::Vector3f q = o + t * d;
-      Eigen::Vector3f n = Eigen::Vector3f::Zero();
-      n[axis] = q[axis] > 0 ? 1.0f : -1.0f;
-      const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
-      out = {t, n, Eigen::Vector2f(q[u], q[v])};
-      return true;
-    }
-    case Shape::Cylinder: {
-      bool found = false;
-      const float r = s.x(), h = s.z();
-      const float a = d.x() * d.x() + d.y() * d.y();
-      if (a > 1e-12f) {
-        const float b = o.x() * d.x() + o.y() * d.y();
-        const float c = o.x() * o.x() + o.y() * o.y() - r * r;
-        const float disc = b * b - a * c;
-        if (disc >= 0) {
-          const float sq = std::sqrt(disc);
-          for (float t : {(-b - sq) / a, (-b + sq) / a}) {
-            if (!(t > tmin && t < tmax)) continue;
-            const Eigen::Vector3f q = o + t * d;
-            if (q.z() < 0 || q.z() > h || !inArc(p, q.x(), q.y())) continue;
-            out = {t, Eigen::Vector3f(q.x(), q.y(), 0), Eigen::Vector2f(std::atan2(q.y(), q.x()) * r, q.z())};
-            tmax = t;
-            found = true;
-            break;
-          }
-        }
-      }
-      if (p.caps && std::abs(d.z()) > 1e-12f) {
-        for (float zc : {0.0f, h}) {
-          const float t = (zc - o.z()) / d.z();
-          if (!(t > tmin && t < tmax)) continue;
-          const float x = o.x() + t * d.x(), y = o.y() + t * d.y();
-          if (x * x + y * y > r * r) continue;
-          out = {t, Eigen::Vector3f(0, 0, zc > 0 ? 1.0f : -1.0f), Eigen::Vector2f(x, y)};
-          tmax = t;
-          found = true;
-        }
-      }
-      return found;
-    }
-    case Shape::Ellipsoid: {
-      const Eigen::Vector3f os = o.cwiseQuotient(s), ds = d.cwiseQuotient(s);
-      const float a = ds.squaredNorm(), b = os.dot(ds), c = os.squaredNorm() - 1.0f;
-      const float disc = b * b - a * c;
-      if (disc < 0) return false;
-      const float sq = std::sqrt(disc);
-      float t = (-b - sq) / a;
-      if (!(t > tmin)) t = (-b + sq) / a;
-      if (!(t > tmin && t < tmax)) return false;
-      const Eigen::Vector3f q = o + t * d;
-      out = {t, q.cwiseQuotient(s.cwiseProduct(s)), Eigen::Vector2f(std::atan2(q.y(), q.x()) * s.x(), q.z())};
-      return true;
-    }
-  }
-  return false;
-}
-
-// Tests one primitive; on a hit closer than *max_distance fills `hit` and shrinks *max_distance.
-bool testPrimitive(const Primitive& p, int index, const Ray& ray, float min_distance, float& max_distance, Hit* hit) {
-  const Eigen::Vector3f origin = ray.origin - p.position - p.velocity * ray.time;
-  const Eigen::Vector3f o = p.rotation.transpose() * origin, d = p.rotation.transpose() * ray.direction;
-  LocalHit local;
-  if (!intersectLocal(p, o, d, min_distance, max_distance, local)) return false;
-  max_distance = local.t;
-  if (hit) {
-    Eigen::Vector3f n = (p.rotation * local.normal).normalized();
-    if (n.dot(ray.direction) > 0) n = -n;
-    *hit = {local.t, n, local.uv, p.material, index};
-  }
-  return true;
-}
 
 }  // namespace
 
+struct RayCaster::Build {
+  std::vector<Box> bounds;
+  std::vector<Eigen::Vector3f> centre;
+};
+
 RayCaster::RayCaster(const Scene& scene) : scene_(scene) {
   const auto n = std::uint32_t(scene.primitives.size());
+  if (n == 0) return;
+  Build b;
+  b.bounds.resize(n);
+  b.centre.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    primitiveBounds(scene.primitives[i], b.bounds[i].lo, b.bounds[i].hi);
+    b.centre[i] = 0.5f * (b.bounds[i].lo + b.bounds[i].hi);
+  }
   order_.resize(n);
   std::iota(order_.begin(), order_.end(), 0u);
-  std::vector<float> lo(3 * std::size_t(n)), hi(3 * std::size_t(n));
-  for (std::uint32_t i = 0; i < n; ++i) {
-    Eigen::Vector3f a, b;
-    primitiveBounds(scene.primitives[i], a, b);
-    for (int k = 0; k < 3; ++k) lo[3 * i + k] = a[k], hi[3 * i + k] = b[k];
-  }
-  nodes_.reserve(2 * std::size_t(n) + 1);
-  if (n > 0) build(0, n, lo, hi);
+  nodes_.reserve(2 * std::size_t(n));
+  nodes_.emplace_back();
+  build(b, 0, 0, n);
 }
 
-std::uint32_t RayCaster::build(std::uint32_t begin, std::uint32_t end, std::vector<float>& lo, std::vector<float>& hi) {
-  const auto index = std::uint32_t(nodes_.size());
-  nodes_.push_back({});
-  Node node{};
-  for (int k = 0; k < 3; ++k) node.lo[k] = 1e30f, node.hi[k] = -1e30f;
-  float clo[3] = {1e30f, 1e30f, 1e30f}, chi[3] = {-1e30f, -1e30f, -1e30f};
-  for (std::uint32_t i = begin; i < end; ++i) {
-    const std::uint32_t p = order_[i];
-    for (int k = 0; k < 3; ++k) {
-      node.lo[k] = std::min(node.lo[k], lo[3 * p + k]);
-      node.hi[k] = std::max(node.hi[k], hi[3 * p + k]);
-      const float c = lo[3 * p + k] + hi[3 * p + k];
-      clo[k] = std::min(clo[k], c);
-      chi[k] = std::max(chi[k], c);
+void RayCaster::build(Build& b, std::uint32_t node, std::uint32_t begin, std::uint32_t end) {
+  struct Frame {
+    std::uint32_t node, begin, end;
+    int depth;
+  };
+  std::vector<Frame> todo{{node, begin, end, 0}};
+  while (!todo.empty()) {
+    const Frame f = todo.back();
+    todo.pop_back();
+    const std::uint32_t n = f.end - f.begin;
+    Box box, centres;
+    for (std::uint32_t i = f.begin; i < f.end; ++i) {
+      box.grow(b.bounds[order_[i]]);
+      centres.grow(b.centre[order_[i]]);
     }
+    Node& out = nodes_[f.node];
+    for (int k = 0; k < 3; ++k) out.lo[k] = box.lo[k], out.hi[k] = box.hi[k];
+    out.first = f.begin;
+    out.count = n;
+    if (n <= 1) continue;
+
+    // Candidate splits, each costed by the surface-area heuristic relative to this node's area.
+    const float area = std::max(box.halfArea(), 1e-12f);
+    float best_cost = n <= kMaxLeaf ? float(n) : kMiss;
+    int best_axis = -1, best_bin = 0;  // axis 3: the size split, best_bin primitives set apart
+    const bool balanced = f.depth >= kSurfaceAreaDepth;
+    for (int k = 0; k < 3 && !balanced; ++k) {
+      const float lo = centres.lo[k], extent = centres.hi[k] - lo;
+      if (!(extent > 0)) continue;
+      Box bins[kBins];
+      std::uint32_t counts[kBins] = {};
+      for (std::uint32_t i = f.begin; i < f.end; ++i) {
+        const int bin = std::min(kBins - 1, int((b.centre[order_[i]][k] - lo) / extent * kBins));
+        bins[bin].grow(b.bounds[order_[i]]);
+        ++counts[bin];
+      }
+      float right_area[kBins];
+      std::uint32_t right_count[kBins];
+      Box right;
+      std::uint32_t count = 0;
+      for (int s = kBins - 1; s > 0; --s) {
+        right.grow(bins[s]);
+        count += counts[s];
+        right_area[s] = right.halfArea(), right_count[s] = count;
+      }
+      Box left;
+      count = 0;
+      for (int s = 1; s < kBins; ++s) {
+        left.grow(bins[s - 1]);
+        count += counts[s - 1];
+        if (count == 0 || right_count[s] == 0) continue;
+        const float cost = kNodeCost + (left.halfArea() * float(count) + right_area[s] * float(right_count[s])) / area;
+        if (cost < best_cost) best_cost = cost, best_axis = k, best_bin = s;
+      }
+    }
+    if (!balanced) {
+      // The largest primitives first (ties by index, so the build does not depend on the sort's algorithm).
+      std::sort(order_.begin() + f.begin, order_.begin() + f.end, [&](std::uint32_t x, std::uint32_t y) {
+        const float ax = b.bounds[x].halfArea(), ay = b.bounds[y].halfArea();
+        return ax > ay || (ax == ay && x < y);
+      });
+      std::vector<float> rest_area(n + 1, 0.0f);
+      Box rest;
+      for (std::uint32_t m = n; m-- > 1;) {
+        rest.grow(b.bounds[order_[f.begin + m]]);
+        rest_area[m] = rest.halfArea();
+      }
+      Box largest;
+      for (std::uint32_t m = 1; m <= std::min(kLargestSetApart, n - 1); ++m) {
+        largest.grow(b.bounds[order_[f.begin + m - 1]]);
+        const float cost = kNodeCost + (largest.halfArea() * float(m) + rest_area[m] * float(n - m)) / area;
+        if (cost < best_cost) best_cost = cost, best_axis = 3, best_bin = int(m);
+      }
+    }
+    if (best_axis < 0 && n <= kMaxLeaf) continue;  // a leaf is cheapest
+
+    std::uint32_t mid;
+    if (best_axis == 3) {
+      mid = f.begin + std::uint32_t(best_bin);
+    } else if (best_axis >= 0) {
+      const int k = best_axis;
+      const float lo = centres.lo[k], extent = centres.hi[k] - lo;
+      mid = std::uint32_t(std::partition(order_.begin() + f.begin, order_.begin() + f.end,
+                                         [&](std::uint32_t i) {
+                                           return std::min(kBins - 1, int((b.centre[i][k] - lo) / extent * kBins)) < best_bin;
+                                         }) -
+                          order_.begin());
+    } else {  // too deep, or nothing to separate: halves along the widest spread of centres
+      int k = 0;
+      for (int j = 1; j < 3; ++j)
+        if (centres.hi[j] - centres.lo[j] > centres.hi[k] - centres.lo[k]) k = j;
+      mid = f.begin + n / 2;
+      std::nth_element(order_.begin() + f.begin, order_.begin() + mid, order_.begin() + f.end,
+                       [&](std::uint32_t x, std::uint32_t y) {
+                         return b.centre[x][k] < b.centre[y][k] || (b.centre[x][k] == b.centre[y][k] && x < y);
+                       });
+    }
+    const auto children = std::uint32_t(nodes_.size());
+    nodes_[f.node].first = children;
+    nodes_[f.node].count = 0;
+    nodes_.emplace_back();
+    nodes_.emplace_back();
+    todo.push_back({children + 1, mid, f.end, f.depth + 1});
+    todo.push_back({children, f.begin, mid, f.depth + 1});
   }
-  if (end - begin <= 2) {
-    node.first = begin;
-    node.count = end - begin;
-    nodes_[index] = node;
-    return index;
-  }
-  int axis = 0;
-  for (int k = 1; k < 3; ++k)
-    if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
-  const std::uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                   [&](std::uint32_t a, std::uint32_t b) {
-                     const float ca = lo[3 * a + axis] + hi[3 * a + axis], cb = lo[3 * b + axis] + hi[3 * b + axis];
-                     return ca < cb || (ca == cb && a < b);
-                   });
-  build(begin, mid, lo, hi);
-  node.first = build(mid, end, lo, hi);
-  node.count = 0;
-  node.axis = std::uint32_t(axis);
-  nodes_[index] = node;
-  return index;
 }
 
 template <bool AnyHit>
-bool RayCaster::traverse(const Ray& ray, float max_distance, float min_distance, Hit* hit) const {
+bool RayCaster::traverse(const Ray& ray, float max_distance, float min_distance, Hit* hit, int* blocker) const {
   bool found = false;
+  const int static_count = int(scene_.primitives.size());
   for (std::size_t m = 0; m < scene_.movers.size(); ++m) {
-    if (testPrimitive(scene_.movers[m], int(scene_.primitives.size() + m), ray, min_distance, max_distance, hit)) {
+    if (intersectPrimitive(scene_.movers[m], static_count + int(m), ray, min_distance, max_distance, hit)) {
       found = true;
-      if (AnyHit) return true;
+      if (AnyHit) {
+        *blocker = static_count + int(m);
+        return true;
+      }
     }
   }
   if (nodes_.empty()) return found;
-  float inv[3];
-  for (int k = 0; k < 3; ++k) inv[k] = 1.0f / ray.direction[k];
-  const float o[3] = {ray.origin.x(), ray.origin.y(), ray.origin.z()};
-  std::uint32_t stack[64];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    float t0 = min_distance, t1 = max_distance;
-    bool miss = false;
+  float inv[3], o[3];
+  for (int k = 0; k < 3; ++k) {
+    const float d = ray.direction[k];
+    inv[k] = 1.0f / (std::abs(d) > 1e-20f ? d : std::copysign(1e-20f, d));  // no 0 * inf at the slabs
+    o[k] = ray.origin[k];
+  }
+  // Entry distance into a node's box within (min_distance, limit), or kMiss.
+  const auto enter = [&](const Node& n, float limit) {
+    float t0 = min_distance, t1 = limit;
     for (int k = 0; k < 3; ++k) {
-      float a = (node.lo[k] - o[k]) * inv[k], b = (node.hi[k] - o[k]) * inv[k];
+      float a = (n.lo[k] - o[k]) * inv[k], b = (n.hi[k] - o[k]) * inv[k];
       if (a > b) std::swap(a, b);
-      t0 = a > t0 ? a : t0;
-      t1 = b < t1 ? b : t1;
-      if (t0 > t1) {
-        miss = true;
-        break;
-      }
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
     }
-    if (miss) continue;
+    return t0 <= t1 ? t0 : kMiss;
+  };
+  if (enter(nodes_[0], max_distance) == kMiss) return found;
+  struct Pending {
+    std::uint32_t node;
+    float entry;
+  };
+  Pending stack[kStackSize];
+  int top = 0;
+  std::uint32_t current = 0;
+  while (true) {
+    const Node& node = nodes_[current];
     if (node.count > 0) {
       for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
         const std::uint32_t p = order_[i];
-        if (testPrimitive(scene_.primitives[p], int(p), ray, min_distance, max_distance, hit)) {
+        if (intersectPrimitive(scene_.primitives[p], int(p), ray, min_distance, max_distance, hit)) {
           found = true;
-          if (AnyHit) return true;
+          if (AnyHit) {
+            *blocker = int(p);
+            return true;
+          }
         }
       }
-      continue;
-    }
-    // Visit the child on the ray's side first so that the far one is usually culled by the shrunk distance.
-    const std::uint32_t left = std::uint32_t(&node - nodes_.data()) + 1, right = node.first;
-    if (inv[node.axis] < 0) {
-      stack[top++] = left;
-      stack[top++] = right;
     } else {
-      stack[top++] = right;
-      stack[top++] = left;
+      // The nearer child first; the farther one waits with its entry distance, so that it is skipped
+      // once a hit closer than that has been found.
+      const float tl = enter(nodes_[node.first], max_distance), tr = enter(nodes_[node.first + 1], max_distance);
+      if (tl != kMiss && tr != kMiss) {
+        const bool left_first = tl <= tr;
+        stack[top++] = {left_first ? node.first + 1 : node.first, left_first ? tr : tl};
+        current = left_first ? node.first : node.first + 1;
+        continue;
+      }
+      if (tl != kMiss || tr != kMiss) {
+        current = tl != kMiss ? node.first : node.first + 1;
+        continue;
+      }
     }
+    do {
+      if (top == 0) return found;
+      --top;
+    } while (stack[top].entry > max_distance);
+    current = stack[top].node;
   }
-  return found;
+}
+
+const Primitive& RayCaster::primitive(int id) const {
+  const auto static_count = int(scene_.primitives.size());
+  return id < static_count ? scene_.primitives[std::size_t(id)] : scene_.movers[std::size_t(id - static_count)];
 }
 
 std::optional<Hit> RayCaster::intersect(const Ray& ray, float max_distance, float min_distance) const {
   Hit hit;
-  if (!traverse<false>(ray, max_distance, min_distance, &hit)) return std::nullopt;
+  if (!traverse<false>(ray, max_distance, min_distance, &hit, nullptr)) return std::nullopt;
   return hit;
 }
 
-bool RayCaster::occluded(const Ray& ray, float max_distance) const {
-  return traverse<true>(ray, max_distance, 1e-3f, nullptr);
+bool RayCaster::occluded(const Ray& ray, float max_distance, int* last_occluder) const {
+  constexpr float kMinDistance = 1e-3f;
+  if (last_occluder && *last_occluder >= 0) {
+    float limit = max_distance;
+    if (intersectPrimitive(primitive(*last_occluder), *last_occluder, ray, kMinDistance, limit, nullptr)) return true;
+  }
+  int blocker = -1;
+  if (!traverse<true>(ray, max_distance, kMinDistance, nullptr, &blocker)) return false;
+  if (last_occluder) *last_occluder = blocker;
+  return true;
 }
 
 }  // namespace raves::sim

@@ -8,8 +8,9 @@
 namespace raves::sim {
 namespace {
 
+// One finaliser per lattice point (four per noise sample): the sum is injective enough for nearby points.
 float lattice(std::uint64_t seed, std::int64_t x, std::int64_t y) {
-  return float(toUnit(hash64(seed, std::uint64_t(x), std::uint64_t(y))));
+  return float(toUnit(mix64(seed + std::uint64_t(x) * 0x9E3779B97F4A7C15ull + std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full)));
 }
 
 float valueNoise(std::uint64_t seed, float x, float y) {
