@@ -2,7 +2,6 @@
 
 #include <tbb/parallel_for.h>
 
-#include <cmath>
 #include <limits>
 
 namespace raves::sim {
@@ -21,20 +20,10 @@ BearingGrid::BearingGrid(const CameraModel& camera) : camera_(camera) {
   });
 }
 
-std::optional<Eigen::Vector3f> BearingGrid::operator()(double x, double y) const {
-  const double gx = (x + 1.0) / kStep, gy = (y + 1.0) / kStep;
-  const int i = int(std::floor(gx)), j = int(std::floor(gy));
-  if (i >= 0 && j >= 0 && i + 1 < columns_ && j + 1 < rows_) {
-    const float fx = float(gx - i), fy = float(gy - j);
-    const Eigen::Vector3f* row = &nodes_[std::size_t(j) * columns_ + i];
-    const Eigen::Vector3f top = row[0] + fx * (row[1] - row[0]);
-    const Eigen::Vector3f bottom = row[columns_] + fx * (row[columns_ + 1] - row[columns_]);
-    const Eigen::Vector3f b = top + fy * (bottom - top);
-    if (b.allFinite()) return b.normalized();
-  }
-  const auto exact = camera_.unproject(Eigen::Vector2d(x, y));
-  if (!exact) return std::nullopt;
-  return exact->cast<float>();
+std::optional<Eigen::Vector3f> BearingGrid::exact(double x, double y) const {
+  const auto b = camera_.unproject(Eigen::Vector2d(x, y));
+  if (!b) return std::nullopt;
+  return b->cast<float>();
 }
 
 }  // namespace raves::sim

@@ -8,9 +8,11 @@
 namespace raves::sim {
 namespace {
 
-// One finaliser per lattice point (four per noise sample): the sum is injective enough for nearby points.
+// One finaliser per lattice point (four per noise sample), whose input differs for any two nearby points;
+// 24 bits of it as a float in [0, 1).
 float lattice(std::uint64_t seed, std::int64_t x, std::int64_t y) {
-  return float(toUnit(mix64(seed + std::uint64_t(x) * 0x9E3779B97F4A7C15ull + std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full)));
+  const std::uint64_t h = mix64(seed + std::uint64_t(x) * 0x9E3779B97F4A7C15ull + std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full);
+  return float(h >> 40) * 0x1p-24f;
 }
 
 float valueNoise(std::uint64_t seed, float x, float y) {
