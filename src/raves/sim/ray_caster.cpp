@@ -179,21 +179,21 @@ bool RayCaster::traverse(const Ray& ray, float max_distance, float min_distance,
     }
   }
   if (nodes_.empty()) return found;
-  float inv[3], o[3];
+  // Slabs as t = bound * inv - origin * inv, the near bound of each axis chosen once by the ray's direction.
+  float inv[3], origin_inv[3];
+  int near_is_hi[3];
   for (int k = 0; k < 3; ++k) {
     const float d = ray.direction[k];
     inv[k] = 1.0f / (std::abs(d) > 1e-20f ? d : std::copysign(1e-20f, d));  // no 0 * inf at the slabs
-    o[k] = ray.origin[k];
+    origin_inv[k] = ray.origin[k] * inv[k];
+    near_is_hi[k] = inv[k] < 0;
   }
   // Entry distance into a node's box within (min_distance, limit), or kMiss.
   const auto enter = [&](const Node& n, float limit) {
-    float t0 = min_distance, t1 = limit;
-    for (int k = 0; k < 3; ++k) {
-      float a = (n.lo[k] - o[k]) * inv[k], b = (n.hi[k] - o[k]) * inv[k];
-      if (a > b) std::swap(a, b);
-      t0 = std::max(t0, a);
-      t1 = std::min(t1, b);
-    }
+    const float* bounds[2] = {n.lo, n.hi};
+    const auto slab = [&](int k, int side) { return bounds[side][k] * inv[k] - origin_inv[k]; };
+    const float t0 = std::max(std::max(slab(0, near_is_hi[0]), slab(1, near_is_hi[1])), std::max(slab(2, near_is_hi[2]), min_distance));
+    const float t1 = std::min(std::min(slab(0, 1 - near_is_hi[0]), slab(1, 1 - near_is_hi[1])), std::min(slab(2, 1 - near_is_hi[2]), limit));
     return t0 <= t1 ? t0 : kMiss;
   };
   if (enter(nodes_[0], max_distance) == kMiss) return found;
