@@ -129,11 +129,15 @@ std::string manifestJson(const SimulatedCase& s) {
     }
     j["checkerboard"] = {{"inner_corners", {s.checkerboard->inner_cols, s.checkerboard->inner_rows}},
                          {"square_m", s.checkerboard->square},
+                         {"size_m", {s.checkerboard->width, s.checkerboard->height}},
+                         {"T_world_board", matrix(s.checkerboard->T_world_board)},
+                         {"placement_rules_unmet", s.checkerboard->unmet_rules},
                          {"corners_lidar", lidar},
                          {"corners_pixel", pixel},
                          {"corners_world", world},
                          {"order", "row by row from the board's top-left as seen from its front, inner_corners[0] per row; "
-                                   "corners_lidar in the reference LiDAR frame, corners_pixel null when not imaged"}};
+                                   "corners_lidar in the reference LiDAR frame, corners_pixel null when not imaged; T_world_board: origin at "
+                                   "the centre of the front face, x along the width, y up the board, z out of the face"}};
   }
   j["conventions"] = {
       {"frames", "LiDAR x forward, y left, z up; camera x right, y down, z forward; world z up, ground at z = 0"},

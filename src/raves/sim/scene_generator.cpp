@@ -433,51 +433,62 @@ GeneratedScene generateScene(SceneKind kind, std::uint64_t seed) {
   return out;
 }
 
-CheckerboardTarget addCheckerboard(Scene& scene, const Eigen::Vector3f& centre, const Eigen::Vector3f& facing, Rng& rng) {
-  Builder b(scene, rng);
+CheckerboardDesign drawCheckerboardDesign(Rng& rng) {
+  CheckerboardDesign d;
+  d.cells_x = rng.integer(7, 9);
+  d.cells_y = rng.integer(5, 7);
+  d.square = rng.uniform(0.08, 0.12);
+  d.margin = d.square;
+  return d;
+}
+
+CheckerboardTarget addCheckerboard(Scene& scene, const CheckerboardDesign& design, const Eigen::Isometry3d& T_world_board) {
+  constexpr float kThickness = 0.01f;
   CheckerboardTarget target;
-  const int cells_x = b.integer(7, 9), cells_y = b.integer(5, 7);
-  const float square = b.u(0.08f, 0.12f), margin = 0.6f * square, thickness = 0.01f;
-  target.inner_cols = cells_x - 1;
-  target.inner_rows = cells_y - 1;
-  target.square = square;
+  target.inner_cols = design.cells_x - 1;
+  target.inner_rows = design.cells_y - 1;
+  target.square = design.square;
+  target.width = design.width();
+  target.height = design.height();
+  target.T_world_board = T_world_board;
   Material m;
   m.pattern = Pattern::Checker;
   m.colour_a = V3(0.8f, 0.8f, 0.78f);
   m.colour_b = V3(0.02f, 0.02f, 0.02f);
-  m.scale = square;
-  m.cells_x = cells_x;
-  m.cells_y = cells_y;
+  m.scale = float(design.square);
+  m.cells_x = design.cells_x;
+  m.cells_y = design.cells_y;
   m.grain = 0.0f;
-  m.seed = rng.next();
   m.reflectivity = 0.45f;  // printed board: white ~0.8, black ~0.1 at 905 nm
   m.reflectivity_gain = -0.7f;
   const int mat = scene.addMaterial(m);
-  // Upright board: local x horizontal, local y up, local z = facing (horizontal part kept, slight tilt).
-  V3 normal = facing;
-  normal.z() = std::clamp(normal.z(), -0.3f, 0.3f);
-  normal.normalize();
-  const Eigen::Matrix3f R = frameWithZ(normal, V3::UnitZ());
-  Eigen::Matrix3f board;  // local x along the board's width, y up, z out of the front face
-  board.col(2) = R.col(2);
-  board.col(1) = R.col(0);  // frameWithZ puts x as close to the hint (up) as possible
-  board.col(0) = board.col(1).cross(board.col(2));
+  const Eigen::Matrix3f R = T_world_board.linear().cast<float>();
+  const V3 normal = R.col(2), front = T_world_board.translation().cast<float>();
   Primitive p;
   p.shape = Shape::Box;
-  p.rotation = board;
-  p.position = centre;
-  p.size = V3(cells_x * square / 2 + margin, cells_y * square / 2 + margin, thickness);
+  p.rotation = R;
+  p.position = front - normal * kThickness;  // the box's front face (local z = +thickness) is the board's
+  p.size = V3(float(design.width() / 2), float(design.height() / 2), kThickness);
   p.material = mat;
   scene.add(p, "checkerboard");
-  const int stand = scene.addMaterial(Material{});
-  b.cylinder(V3(centre.x(), centre.y(), 0) - normal * 0.1f, V3::UnitZ(), 0.02f,
-             std::max(0.05f, centre.z() - p.size.y()), stand, "board stand");
+  // A pole from the ground to the board's lowest edge, a little behind it.
+  float bottom = front.z();
+  for (float sx : {-1.0f, 1.0f})
+    for (float sy : {-1.0f, 1.0f}) bottom = std::min(bottom, (front + R * V3(sx * p.size.x(), sy * p.size.y(), 0)).z());
+  if (bottom > 0.05f) {
+    Primitive stand;
+    stand.shape = Shape::Cylinder;
+    stand.position = V3(front.x(), front.y(), 0) - V3(normal.x(), normal.y(), 0) * 0.1f;
+    stand.size = V3(0.02f, 0.02f, bottom);
+    stand.material = scene.addMaterial(Material{});
+    scene.add(stand, "board stand");
+  }
   // Inner corners, top-left first, on the front face. Texture v grows along local y (up), so the top row
   // has the largest v. The image's first corner is the top-left one as a viewer facing the board sees it.
-  for (int r = 1; r < cells_y; ++r)
-    for (int c = 1; c < cells_x; ++c) {
-      const V3 local((c - cells_x / 2.0f) * square, (cells_y / 2.0f - r) * square, thickness);
-      target.corners_world.push_back((centre + board * local).cast<double>());
+  for (int r = 1; r < design.cells_y; ++r)
+    for (int c = 1; c < design.cells_x; ++c) {
+      const Eigen::Vector3d local((c - design.cells_x / 2.0) * design.square, (design.cells_y / 2.0 - r) * design.square, 0.0);
+      target.corners_world.push_back(T_world_board * local);
     }
   return target;
 }

@@ -4,45 +4,13 @@
 #include <limits>
 
 #include "raves/core/error.hpp"
+#include "raves/sim/board_placement.hpp"
 #include "raves/sim/lidar_sim.hpp"
 #include "raves/sim/mounting.hpp"
 #include "raves/sim/random.hpp"
 #include "raves/sim/ray_caster.hpp"
 
 namespace raves::sim {
-namespace {
-
-// A board 1.5-4 m away along the most central image direction the LiDAR also sees, turned towards the camera.
-void placeCheckerboard(SimulatedCase& c, GeneratedScene& generated, const Eigen::Isometry3d& T_world_camera, Rng& rng) {
-  const CameraModel& camera = *c.camera;
-  const Eigen::Matrix3d R_lidar_camera = c.T_camera_lidar.linear().transpose();
-  std::optional<Eigen::Vector3d> direction;
-  double best = 1e30;
-  for (int j = 1; j < 16; ++j)
-    for (int i = 1; i < 16; ++i) {
-      const Eigen::Vector2d px(camera.width() * i / 16.0, camera.height() * j / 16.0);
-      const auto bearing = camera.unproject(px);
-      if (!bearing || !inFieldOfView(c.lidar, R_lidar_camera * *bearing)) continue;
-      const double d = (px - Eigen::Vector2d(camera.width() / 2.0, camera.height() / 2.0)).norm();
-      if (d < best) best = d, direction = *bearing;
-    }
-  if (!direction) direction = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3f d = (T_world_camera.linear() * *direction).cast<float>().normalized();
-  const Eigen::Vector3f origin = T_world_camera.translation().cast<float>();
-  float distance = float(rng.uniform(2.5, 4.0));
-  {
-    const RayCaster probe(generated.scene);  // keep the board in front of whatever the camera sees there
-    if (auto hit = probe.intersect({origin, d, 0.0f})) distance = std::clamp(0.6f * hit->distance, 1.5f, distance);
-  }
-  Eigen::Vector3f centre = origin + distance * d;
-  centre.z() = std::max(centre.z(), 0.7f);
-  const float yaw = float(rng.uniform(-0.35, 0.35));
-  const Eigen::Vector3f facing = Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()) * (-d);
-  c.checkerboard = addCheckerboard(generated.scene, centre, facing, rng);
-}
-
-}  // namespace
-
 SimulatedCase simulate(const SimulationOptions& options) {
   if (options.frames < 1) throw InputError("--frames", "must be at least 1");
   const int image_frame = options.image_frame.value_or(options.frames / 2);
@@ -76,12 +44,12 @@ SimulatedCase simulate(const SimulationOptions& options) {
   c.T_world_lidar = trajectory.pose(0.0);
   const Eigen::Isometry3d T_world_camera = c.T_world_lidar * c.T_camera_lidar.inverse();
 
-  if (options.checkerboard) {
-    Rng board_rng = rng.fork(2);
-    placeCheckerboard(c, generated, T_world_camera, board_rng);
-  }
   Rng mover_rng = rng.fork(3);
   c.movers = addMovers(generated.scene, options.movers, mover_rng);
+  if (options.checkerboard) {  // after the movers, so that none stands in front of it at the exposure
+    Rng board_rng = rng.fork(2);
+    c.checkerboard = placeCheckerboard(generated.scene, *c.camera, T_world_camera, c.lidar, c.T_world_lidar, board_rng);
+  }
   c.primitive_count = generated.scene.primitives.size() + generated.scene.movers.size();
 
   const RayCaster caster(generated.scene);
