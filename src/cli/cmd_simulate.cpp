@@ -1,12 +1,17 @@
 // raves-calib simulate: a synthetic LiDAR + camera case with exact ground truth.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <memory>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
 
 #include "commands.hpp"
+#include "raves/core/opencv_bridge.hpp"
 #include "raves/io/extrinsic_io.hpp"
+#include "raves/io/image_io.hpp"
+#include "raves/render/lidar_image.hpp"
 #include "raves/sim/case_writer.hpp"
 #include "raves/sim/simulation.hpp"
 
@@ -15,12 +20,29 @@ namespace {
 
 struct SimulateArgs {
   std::string scene = "outdoor", checkerboard_base = "indoor", lidar = "livox-avia", camera = "pinhole";
-  std::string motion = "static", out, extrinsic;
+  std::string motion = "static", out, extrinsic, preview;
   std::uint64_t seed = 0;
   bool random_extrinsic = false, checkerboard = false, noise_free = false;
   double min_overlap = 0.5, integration = 0.1, image_scale = 1.0;
   int frames = 1, movers = 0, image_frame = -1, width = 0;
 };
+
+// The image beside the LiDAR intensity image seen through the same camera with the ground truth (the image
+// sweep's cloud), both kPreviewWidth wide: for judging the simulation by eye.
+ImageU8 preview(const sim::SimulatedCase& c) {
+  constexpr int kPreviewWidth = 400;
+  const auto camera = c.camera->scaled(double(kPreviewWidth) / c.camera->width());
+  LidarImageOptions options;
+  options.splat_radius = 1;
+  const LidarImage lidar = renderLidarImage(c.clouds[std::size_t(c.image_frame)], *camera, c.T_camera_lidar, options);
+  cv::Mat image, intensity;
+  cv::resize(asMat(c.image), image, cv::Size(camera->width(), camera->height()), 0, 0, cv::INTER_AREA);
+  asMat(lidar.intensity).convertTo(intensity, CV_8U, 255.0);
+  cv::cvtColor(intensity, intensity, cv::COLOR_GRAY2BGR);
+  cv::Mat side_by_side;
+  cv::hconcat(image, intensity, side_by_side);
+  return fromMat<std::uint8_t>(side_by_side);
+}
 
 void run(const SimulateArgs& a) {
   sim::SimulationOptions o;
@@ -48,6 +70,7 @@ void run(const SimulateArgs& a) {
 
   const sim::SimulatedCase c = sim::simulate(o);
   sim::writeSimulatedCase(c, a.out);
+  if (!a.preview.empty()) writeImage(a.preview, preview(c));
   std::size_t points = 0;
   for (const auto& cloud : c.clouds) points += cloud.size();
   spdlog::info("simulated {} {} + {} + {}: {} frame(s), {} points, {}x{} image, overlap {:.2f} -> {}", sim::sceneKindName(o.scene),
@@ -98,6 +121,8 @@ void addSimulateCommand(CLI::App& app) {
       ->check(CLI::Range(0.01, 4.0))
       ->capture_default_str();
   cmd->add_option("--width", args->width, "Image width in pixels (wins over --image-scale; height follows)");
+  cmd->add_option("--preview", args->preview,
+                  "Also write this PNG: the image beside the LiDAR intensity image seen through the camera (400 px each)");
   cmd->add_flag("--noise-free", args->noise_free,
                 "No sensor noise, vignetting, mixed points or random dropouts (for geometric checks)");
   cmd->callback([args] { run(*args); });
