@@ -1,11 +1,11 @@
 // raves-calib simulate: a synthetic LiDAR + camera case with exact ground truth.
 #include <spdlog/spdlog.h>
 
-#include <algorithm>
 #include <memory>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "raves/core/opencv_bridge.hpp"
@@ -25,6 +25,7 @@ struct SimulateArgs {
   bool random_extrinsic = false, checkerboard = false, noise_free = false;
   double min_overlap = 0.5, integration = 0.1, image_scale = 1.0;
   int frames = 1, movers = 0, image_frame = -1, width = 0;
+  std::vector<double> azimuth_window;
 };
 
 // The image beside the LiDAR intensity image seen through the same camera with the ground truth (the image
@@ -64,6 +65,7 @@ void run(const SimulateArgs& a) {
   if (a.image_frame >= 0) o.image_frame = a.image_frame;
   o.movers = a.movers;
   o.integration_s = a.integration;
+  if (!a.azimuth_window.empty()) o.azimuth_window_deg = {a.azimuth_window[0], a.azimuth_window[1]};
   o.image_scale = a.image_scale;
   if (a.width > 0) o.image_width = a.width;
   if (a.noise_free) o.noiseFree();
@@ -117,6 +119,11 @@ void addSimulateCommand(CLI::App& app) {
   cmd->add_option("--integration", args->integration, "Rosette LiDAR: seconds per frame (240k points/s)")
       ->check(CLI::Range(0.001, 60.0))
       ->capture_default_str();
+  cmd->add_option("--azimuth-window", args->azimuth_window,
+                  "Spinning LiDARs: fire only from FROM to TO degrees of azimuth (counter-clockwise from LiDAR x), as the "
+                  "sensors' azimuth window settings do")
+      ->expected(2)
+      ->delimiter(',');
   cmd->add_option("--image-scale", args->image_scale, "Resize the camera (and its intrinsics) by this factor")
       ->check(CLI::Range(0.01, 4.0))
       ->capture_default_str();

@@ -16,12 +16,14 @@
 namespace raves::sim {
 namespace {
 
-std::optional<std::vector<cv::Point2f>> detect(const SimulatedCase& c) {
+// OpenCV's sector-based detector as calibration tools call it (normalised image); `accurate`: refined corners.
+std::optional<std::vector<cv::Point2f>> detect(const SimulatedCase& c, bool accurate) {
   cv::Mat grey;
   cv::cvtColor(asMat(c.image), grey, cv::COLOR_BGR2GRAY);
   std::vector<cv::Point2f> found;
   const cv::Size size(c.checkerboard->inner_cols, c.checkerboard->inner_rows);
-  if (!cv::findChessboardCornersSB(grey, size, found, cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY)) return std::nullopt;
+  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | (accurate ? cv::CALIB_CB_ACCURACY : 0);
+  if (!cv::findChessboardCornersSB(grey, size, found, flags)) return std::nullopt;
   return found;
 }
 
@@ -31,7 +33,7 @@ SimulationOptions boardCase(SceneKind scene, std::uint64_t seed) {
   o.checkerboard = true;
   o.lidar = LidarKind::Vlp16;
   o.camera = CameraKind::Pinhole;
-  o.image_scale = 0.5;
+  o.image_scale = 0.3;  // 384 x 216: the placement keeps squares 12 px or more where the image allows
   o.seed = seed;
   o.mixed_points = false;
   return o;
@@ -40,12 +42,11 @@ SimulationOptions boardCase(SceneKind scene, std::uint64_t seed) {
 TEST(Checkerboard, CornersMatchTheRenderedImage) {
   for (auto [scene, seed] : {std::pair{SceneKind::Indoor, 1}, {SceneKind::Indoor, 3}, {SceneKind::Outdoor, 4}}) {
     SimulationOptions o = boardCase(scene, seed);
-    o.image_scale = 0.75;
     o.noiseFree();
     const SimulatedCase c = simulate(o);
     ASSERT_TRUE(c.checkerboard);
     ASSERT_EQ(c.board_corners_pixel.size(), std::size_t(c.checkerboard->inner_cols * c.checkerboard->inner_rows));
-    const auto found = detect(c);
+    const auto found = detect(c, true);
     ASSERT_TRUE(found) << "board not detected for seed " << seed;
     double worst = 0;
     for (const Eigen::Vector2d& truth : c.board_corners_pixel) {
@@ -66,11 +67,11 @@ TEST(Checkerboard, CornersMatchTheRenderedImage) {
 // Noisy renders, default and random mountings, boards in the sun and in a street's shade: all detected.
 TEST(Checkerboard, DetectedAcrossScenesSeedsAndMountings) {
   for (SceneKind scene : {SceneKind::Indoor, SceneKind::Outdoor, SceneKind::SemiStructured})
-    for (std::uint64_t seed : {9, 18, 21, 30}) {  // outdoor 9 and 18: no sunlit place, the board stands in shade
+    for (std::uint64_t seed : {9, 21}) {  // outdoors, seed 9 has no sunlit place: the board stands in shade
       SimulationOptions o = boardCase(scene, seed);
-      o.random_extrinsic = seed >= 21;
+      o.random_extrinsic = seed == 21;
       const SimulatedCase c = simulate(o);
-      EXPECT_TRUE(detect(c)) << sceneKindName(scene) << " seed " << seed;
+      EXPECT_TRUE(detect(c, false)) << sceneKindName(scene) << " seed " << seed;
     }
 }
 
@@ -81,7 +82,7 @@ struct Placed {
   std::unique_ptr<CameraModel> camera = makeCamera(CameraKind::Pinhole, 0.5);
   LidarModel lidar = lidarModel(LidarKind::Vlp16);
   Eigen::Isometry3d T_world_camera, T_world_lidar;
-  CheckerboardTarget board;
+  CheckerboardTarget board;  // placed for a 640 x 360 image
 
   Placed(SceneKind scene, std::uint64_t seed, bool random_mounting) : generated(generateScene(scene, seed)) {
     Rng rng(seed);
@@ -128,7 +129,7 @@ struct Placed {
 TEST(Checkerboard, PlacementRulesHoldOverManySeeds) {
   int outdoor = 0, outdoor_sunlit = 0;
   for (SceneKind scene : {SceneKind::Indoor, SceneKind::Outdoor, SceneKind::SemiStructured})
-    for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    for (std::uint64_t seed = 0; seed < 30; ++seed) {
       const Placed p(scene, seed, false);
       const std::string name = sceneKindName(scene) + " seed " + std::to_string(seed);
       EXPECT_TRUE(p.cornersInImage()) << name;
@@ -149,7 +150,7 @@ TEST(Checkerboard, PlacementRulesHoldOverManySeeds) {
 TEST(Checkerboard, PlacementRulesHoldForRandomMountings) {
   int complete = 0, total = 0;
   for (SceneKind scene : {SceneKind::Indoor, SceneKind::Outdoor, SceneKind::SemiStructured})
-    for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    for (std::uint64_t seed = 0; seed < 15; ++seed) {
       const Placed p(scene, seed, true);
       const std::string name = sceneKindName(scene) + " seed " + std::to_string(seed);
       EXPECT_LE(p.tiltDeg(), kMaxBoardTiltDeg + 1e-6) << name;

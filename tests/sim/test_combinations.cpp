@@ -1,8 +1,11 @@
-// Every scene x LiDAR x camera combination generates a sane case (tiny sizes to stay fast).
+// Every scene x LiDAR x camera combination generates a sane case (tiny sizes to stay fast). One test for all
+// 48, each failure naming its combination: one process instead of 48 keeps the sanitizer run short.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "raves/sim/simulation.hpp"
 
@@ -16,10 +19,12 @@ struct Combination {
   CameraKind camera;
 };
 
-class AllCombinations : public ::testing::TestWithParam<Combination> {};
+std::string name(const Combination& k) {
+  return sceneKindName(k.scene) + (k.checkerboard ? " with a board" : "") + " + " + lidarKindName(k.lidar) + " + " +
+         cameraKindName(k.camera);
+}
 
-TEST_P(AllCombinations, Generate) {
-  const Combination k = GetParam();
+void checkGenerates(const Combination& k) {
   SimulationOptions o;
   o.scene = k.scene;
   o.checkerboard = k.checkerboard;
@@ -28,7 +33,8 @@ TEST_P(AllCombinations, Generate) {
   o.image_width = 96;
   o.integration_s = 0.03;
   o.seed = 11;
-  o.mixed_points = false;  // one ray per firing keeps the 48 cases quick
+  o.mixed_points = false;  // one ray per firing keeps the 48 cases quick, and so does
+  if (lidarModel(k.lidar).spinning) o.azimuth_window_deg = std::array{-60.0, 60.0};  // a third of a revolution
   const SimulatedCase c = simulate(o);
 
   ASSERT_EQ(c.clouds.size(), 1u);
@@ -69,14 +75,14 @@ std::vector<Combination> all() {
   return out;
 }
 
-std::string name(const ::testing::TestParamInfo<Combination>& info) {
-  std::string s = sceneKindName(info.param.scene) + (info.param.checkerboard ? "_board" : "") + "_" +
-                  lidarKindName(info.param.lidar) + "_" + cameraKindName(info.param.camera);
-  std::replace_if(s.begin(), s.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
-  return s;
+TEST(Combinations, AllGenerate) {
+  const std::vector<Combination> combinations = all();
+  EXPECT_EQ(combinations.size(), 48u);
+  for (const Combination& k : combinations) {
+    SCOPED_TRACE(name(k));
+    checkGenerates(k);
+  }
 }
-
-INSTANTIATE_TEST_SUITE_P(Sim, AllCombinations, ::testing::ValuesIn(all()), name);
 
 }  // namespace
 }  // namespace raves::sim

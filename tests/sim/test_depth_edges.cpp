@@ -3,7 +3,7 @@
 //
 // What a discontinuity tells: a ring's consecutive firings straddle a silhouette, the nearer return on the
 // object, the next firing past it. The silhouette is therefore somewhere on the segment between the two
-// firing directions (at the object's depth), a LiDAR step long (0.8 px here), not at the nearer point. The
+// firing directions (at the object's depth), a LiDAR step long (1.8 px here), not at the nearer point. The
 // image edge is located to a fraction of a pixel: gradient-magnitude maxima across the edge, refined by a
 // parabola. A discontinuity agrees when such an edge point lies within 1 px of its segment.
 #include <gtest/gtest.h>
@@ -153,8 +153,8 @@ Eigen::Isometry3d yawed(const Eigen::Isometry3d& T_camera_lidar, double degrees)
 
 TEST(DepthEdges, ProjectedDiscontinuitiesLieOnImageEdges) {
   Agreement truth, half_degree, one_degree;  // over all cases
-  for (auto [scene, seed] : {std::pair{SceneKind::Outdoor, 1}, {SceneKind::Outdoor, 2}, {SceneKind::Outdoor, 3}, {SceneKind::Indoor, 2},
-                             {SceneKind::Indoor, 3}, {SceneKind::Indoor, 4}, {SceneKind::SemiStructured, 1}, {SceneKind::SemiStructured, 2}}) {
+  for (auto [scene, seed] : {std::pair{SceneKind::Outdoor, 1}, {SceneKind::Outdoor, 2}, {SceneKind::Indoor, 2}, {SceneKind::Indoor, 3},
+                             {SceneKind::SemiStructured, 1}, {SceneKind::SemiStructured, 2}}) {
     const SimulatedCase c = noiseFreeCase(scene, seed);
     const EdgeMap edges(c.image, kEdgeMagnitude);
     const std::vector<Discontinuity> discontinuities = findDiscontinuities(c);

@@ -12,9 +12,10 @@ namespace {
 SimulationOptions smallCase(std::uint64_t seed) {
   SimulationOptions o;
   o.scene = SceneKind::Outdoor;
-  o.lidar = LidarKind::Vlp16;
+  o.lidar = LidarKind::LivoxAvia;
+  o.integration_s = 0.03;  // 7200 firings, each with its footprint rays
   o.camera = CameraKind::Pinhole;
-  o.image_width = 200;
+  o.image_width = 160;
   o.seed = seed;
   o.movers = 2;
   return o;
@@ -39,8 +40,7 @@ TEST(Determinism, SameSeedSameCase) {
 
 TEST(Determinism, SameBytesOnOneThreadAndOnMany) {
   SimulationOptions o = smallCase(9);
-  o.lidar = LidarKind::LivoxAvia;  // footprint rays and a second scan pattern
-  o.scene = SceneKind::Indoor;     // lamps: several shadow rays per pixel
+  o.scene = SceneKind::Indoor;  // lamps: several shadow rays per pixel
   const SimulatedCase many = simulate(o);
   const SimulatedCase one = [&] {
     const tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);

@@ -55,6 +55,19 @@ TEST(ScanPatterns, SpinningSweepCoversTheFullCircleAtTheAzimuthResolution) {
   EXPECT_LT(shots.front().direction.x(), -0.9);
 }
 
+TEST(ScanPatterns, AzimuthWindowKeepsTheFiringsInsideIt) {
+  LidarModel m = lidarModel(LidarKind::Os1_128);
+  m.azimuth_window_deg = std::array{150.0, -150.0};  // 60 degrees across the back
+  const auto shots = emissions(m, 0.0, m.sweepSeconds());
+  EXPECT_NEAR(double(shots.size()), 128 * 1024 / 6.0, 128 * 2);
+  for (const Emission& s : shots) {
+    const double azimuth = std::atan2(s.direction.y(), s.direction.x()) * kRadToDeg;
+    ASSERT_TRUE(azimuth >= 150.0 - 1e-3 || azimuth <= -150.0 + 1e-3) << azimuth;
+  }
+  EXPECT_TRUE(inFieldOfView(m, Eigen::Vector3d(-1, 0, 0)));
+  EXPECT_FALSE(inFieldOfView(m, Eigen::Vector3d(1, 0, 0)));
+}
+
 double rosetteCoverage(double seconds) {
   const LidarModel m = lidarModel(LidarKind::LivoxAvia);
   const auto shots = emissions(m, 0.0, seconds);

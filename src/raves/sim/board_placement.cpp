@@ -16,6 +16,7 @@ namespace {
 constexpr int kAttempts = 300;       // per lighting of the scene
 constexpr double kClearance = 0.15;  // metres free behind every board point along each sensor's rays
 constexpr double kMinLightCosine = 0.2;
+constexpr double kNear = 1.2, kNearest = 0.7;  // metres from the camera: the usual nearest, and in crowded views
 
 // Points on the board's front face, rim included: where visibility, clearance and light are checked.
 std::vector<Eigen::Vector3d> facePoints(const CheckerboardDesign& d, const Eigen::Isometry3d& T_world_board) {
@@ -34,24 +35,26 @@ class Rules {
         lidar_(lidar), T_world_lidar_(T_world_lidar), T_lidar_world_(T_world_lidar.inverse()),
         margin_(std::max(3.0, 0.02 * std::min(camera.width(), camera.height()))) {}
 
-  /// Bit k set: rule k (see kRuleNames) holds for a board at T_world_board.
-  unsigned check(const CheckerboardDesign& d, const Eigen::Isometry3d& T_world_board) const {
+  /// Bit k set: rule k (see kRuleNames) holds for a board at T_world_board. The rules that cast rays are skipped
+  /// once the board can no longer meet more than `to_beat` of them.
+  unsigned check(const CheckerboardDesign& d, const Eigen::Isometry3d& T_world_board, int to_beat) const {
     const std::vector<Eigen::Vector3d> points = facePoints(d, T_world_board);
     const Eigen::Vector3d centre = T_world_board.translation(), normal = T_world_board.linear().col(2);
     const Eigen::Vector3d to_camera = (T_world_camera_.translation() - centre).normalized();
     const auto all = [&](const auto& rule) { return std::all_of(points.begin(), points.end(), rule); };
-    const bool held[] = {
-        all([&](const Eigen::Vector3d& p) { return imaged(p); }),
-        resolvable(d, T_world_board),
-        std::acos(std::clamp(normal.dot(to_camera), -1.0, 1.0)) * kRadToDeg <= kMaxBoardTiltDeg,
-        all([&](const Eigen::Vector3d& p) { return clear(T_world_camera_.translation(), p); }),
-        seenByLidar(points, centre),
-        lit(points, normal),
-        all([](const Eigen::Vector3d& p) { return p.z() > 0.1; }),
-    };
-    static_assert(std::size(held) == kRuleNames.size());
     unsigned bits = 0;
-    for (std::size_t k = 0; k < std::size(held); ++k) bits |= unsigned(held[k]) << k;
+    const auto set = [&](BoardRule rule, bool held) { bits |= unsigned(held) << rule; };
+    set(kInView, all([&](const Eigen::Vector3d& p) { return imaged(p); }));
+    set(kResolvable, resolvable(d, T_world_board));
+    set(kFacing, std::acos(std::clamp(normal.dot(to_camera), -1.0, 1.0)) * kRadToDeg <= kMaxBoardTiltDeg);
+    set(kAboveGround, all([](const Eigen::Vector3d& p) { return p.z() > 0.1; }));
+    const auto hopeless = [&](int rules_left) { return std::popcount(bits) + rules_left <= to_beat; };
+    if (hopeless(3)) return bits;
+    set(kClearToCamera, all([&](const Eigen::Vector3d& p) { return clear(T_world_camera_.translation(), p); }));
+    if (hopeless(2)) return bits;
+    set(kLidarView, seenByLidar(points, centre));
+    if (hopeless(1)) return bits;
+    set(kLit, lit(points, normal));
     return bits;
   }
 
@@ -155,26 +158,30 @@ std::optional<Eigen::Isometry3d> drawPose(const CameraModel& camera, const Eigen
 CheckerboardTarget placeCheckerboard(Scene& scene, const CameraModel& camera, const Eigen::Isometry3d& T_world_camera,
                                      const LidarModel& lidar, const Eigen::Isometry3d& T_world_lidar, Rng& rng) {
   const CheckerboardDesign design = drawCheckerboardDesign(rng);
-  const double far = std::clamp(centralPixelsPerRadian(camera) * design.square / kMinSquarePixels, 1.2, 5.0);
+  const double far = std::clamp(centralPixelsPerRadian(camera) * design.square / kMinSquarePixels, kNear, 5.0);
   struct Best {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     unsigned held = 0;
     int met = -1;
     Eigen::Vector3f sun;
   } best;
-  constexpr int kAll = int(kRuleNames.size());
+  // Squares cannot be resolved in an image too small for them at the nearest distance tried: then the search
+  // ends once every other rule holds.
+  const bool resolvable = centralPixelsPerRadian(camera) * design.square / kNearest >= kMinSquarePixels;
+  const int wanted = int(kRuleNames.size()) - (resolvable ? 0 : 1);
   // The sun as drawn, then turned about the vertical: to the other side of the sky, then along the street.
   const Eigen::Vector3f sun = scene.sun_direction;
-  for (int lighting = 0; lighting < (scene.has_sun ? 4 : 1) && best.met < kAll; ++lighting) {
+  const auto lacks_light = [&] { return best.met < 0 || !(best.held >> kLit & 1u); };
+  for (int lighting = 0; lighting < (scene.has_sun ? 4 : 1) && best.met < wanted && (lighting == 0 || lacks_light()); ++lighting) {
     const float turn = std::array{0.0f, 180.0f, 90.0f, 270.0f}[std::size_t(lighting)] * float(kDegToRad);
     scene.sun_direction = Eigen::AngleAxisf(turn, Eigen::Vector3f::UnitZ()) * sun;
     const Rules rules(scene, camera, T_world_camera, lidar, T_world_lidar);
-    for (int attempt = 0; attempt < kAttempts && best.met < kAll; ++attempt) {
+    for (int attempt = 0; attempt < kAttempts && best.met < wanted; ++attempt) {
       const double spread = 0.1 + 0.4 * attempt / kAttempts;  // from the image centre outwards
-      const double near = attempt < kAttempts / 2 ? 1.2 : 0.7;  // closer only when the view is crowded
+      const double near = attempt < kAttempts / 2 ? kNear : kNearest;  // closer only when the view is crowded
       const auto pose = drawPose(camera, T_world_camera, lidar, T_world_lidar.linear().transpose(), spread, near, far, rng);
       if (!pose) continue;
-      const unsigned held = rules.check(design, *pose);
+      const unsigned held = rules.check(design, *pose, best.met);
       if (std::popcount(held) > best.met) best = {*pose, held, std::popcount(held), scene.sun_direction};
     }
   }

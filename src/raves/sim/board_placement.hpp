@@ -18,7 +18,8 @@ namespace raves::sim {
 constexpr double kMaxBoardTiltDeg = 40.0;  ///< between the board's normal and its direction to the camera
 constexpr double kMinSquarePixels = 12.0;  ///< a square's side in the image, where the image is large enough
 
-/// The rules, by the names CheckerboardTarget::unmet_rules and the manifest use.
+/// The rules, and the names CheckerboardTarget::unmet_rules and the manifest give them.
+enum BoardRule { kInView, kResolvable, kFacing, kClearToCamera, kLidarView, kLit, kAboveGround };
 constexpr std::array<const char*, 7> kRuleNames = {"in_view",    "resolvable", "facing_camera", "clear_to_camera",
                                                    "lidar_view", "lit",        "above_ground"};
 

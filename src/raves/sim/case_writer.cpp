@@ -62,6 +62,7 @@ json lidarJson(const LidarModel& m) {
     j["columns_per_revolution"] = m.columns_per_revolution;
     j["rotation_hz"] = m.rotation_hz;
     j["azimuth_resolution_deg"] = 360.0 / m.columns_per_revolution;
+    j["azimuth_window_deg"] = m.azimuth_window_deg ? json(*m.azimuth_window_deg) : json(nullptr);
   } else {
     j["field_of_view_deg"] = {2 * m.half_fov_horizontal_deg, 2 * m.half_fov_vertical_deg};
   }
@@ -95,7 +96,8 @@ std::string manifestJson(const SimulatedCase& s) {
                    {"overlap_definition",
                     "fraction of the imaged pixels (those with a bearing under the lens model; a 64 x 48 grid) whose "
                     "direction, rotated into the LiDAR frame, lies inside the LiDAR's field of view (spinning: between "
-                    "its lowest and highest beam; rosette: inside its elliptic field of view); translation ignored"}};
+                    "its lowest and highest beam and inside its azimuth window; rosette: inside its elliptic field of "
+                    "view); translation ignored"}};
   const double T = s.trajectory.empty() ? 0.0 : s.trajectory.front().t_end - s.trajectory.front().t_start;
   j["sequence"] = {{"frames", s.clouds.size()},
                    {"motion", motionKindName(o.motion)},

@@ -105,6 +105,7 @@ std::vector<Emission> emissions(const LidarModel& m, double t_begin, double t_en
       const double t = double(c) / column_rate;
       const auto in_revolution = ((c % m.columns_per_revolution) + m.columns_per_revolution) % m.columns_per_revolution;
       const double azimuth = std::numbers::pi - 2 * std::numbers::pi * double(in_revolution) / m.columns_per_revolution;
+      if (m.azimuth_window_deg && !inAzimuthWindow(*m.azimuth_window_deg, azimuth)) continue;
       const float ca = float(std::cos(azimuth)), sa = float(std::sin(azimuth));
       for (int r = 0; r < m.beams; ++r) out.push_back({t, Eigen::Vector3f(ce[r] * ca, ce[r] * sa, se[r]), std::uint16_t(r)});
     }
@@ -129,11 +130,28 @@ std::vector<Emission> emissions(const LidarModel& m, double t_begin, double t_en
   return out;
 }
 
-bool inFieldOfView(const LidarModel& m, const Eigen::Vector3d& d) {
+bool inFieldOfView(const LidarModel& m, const Eigen::Vector3d& d) { return FieldOfView(m).contains(d); }
+
+bool inAzimuthWindow(const std::array<double, 2>& window_deg, double azimuth) {
+  const auto wrap = [](double degrees) { return degrees - 360.0 * std::floor(degrees / 360.0); };  // into [0, 360)
+  return wrap(azimuth * kRadToDeg - window_deg[0]) <= wrap(window_deg[1] - window_deg[0]);
+}
+
+FieldOfView::FieldOfView(const LidarModel& model) : model_(model) {
+  if (model.spinning) {
+    sin_lowest_ = std::sin(model.elevations_deg.front() * kDegToRad);
+    sin_highest_ = std::sin(model.elevations_deg.back() * kDegToRad);
+  }
+}
+
+bool FieldOfView::contains(const Eigen::Vector3d& d) const {
+  const LidarModel& m = model_;
   const double n = d.norm();
   if (n <= 0) return false;
+  if (m.spinning)  // elevation between the rings, azimuth within the window
+    return d.z() >= sin_lowest_ * n && d.z() <= sin_highest_ * n &&
+           (!m.azimuth_window_deg || inAzimuthWindow(*m.azimuth_window_deg, std::atan2(d.y(), d.x())));
   const double elevation = std::asin(std::clamp(d.z() / n, -1.0, 1.0)) * kRadToDeg;
-  if (m.spinning) return elevation >= m.elevations_deg.front() && elevation <= m.elevations_deg.back();
   if (d.x() <= 0) return false;
   const double azimuth = std::atan2(d.y(), d.x()) * kRadToDeg;
   const double u = azimuth / m.half_fov_horizontal_deg, v = elevation / m.half_fov_vertical_deg;

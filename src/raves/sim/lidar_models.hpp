@@ -4,7 +4,9 @@
 // facing backwards (-x), so the forward view, where a camera usually looks, is scanned mid-sweep.
 // Rings are numbered by ascending elevation.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,9 @@ struct LidarModel {
   double min_range = 0.5, max_range = 100.0;  ///< max_range: a perpendicular white target still returns here
   double range_noise_m = 0.03;                 ///< one sigma
   double beam_divergence_rad = 0.003;          ///< full angle of the footprint
+  /// Spinning: fire only at azimuths from the first to the second angle (degrees, counter-clockwise from x,
+  /// across 180 if the second is smaller), as the sensors' azimuth window settings do. Absent: all round.
+  std::optional<std::array<double, 2>> azimuth_window_deg;
   double sweepSeconds() const { return spinning ? 1.0 / rotation_hz : 0.1; }
 };
 
@@ -41,10 +46,25 @@ struct Emission {
 };
 
 /// The firings with sensor time in [t_begin, t_end). Spinning sweeps repeat each revolution (time 0 starts
-/// one); the rosette never repeats, so a static sensor's cloud densifies with integration time.
+/// one), within the azimuth window if the model has one; the rosette never repeats, so a static sensor's cloud
+/// densifies with integration time.
 std::vector<Emission> emissions(const LidarModel& model, double t_begin, double t_end);
 
-/// Whether a LiDAR-frame direction lies inside the model's field of view (ignoring range).
+/// Whether a LiDAR-frame direction lies inside the model's field of view (ignoring range), azimuth window included.
 bool inFieldOfView(const LidarModel& model, const Eigen::Vector3d& direction);
+
+/// The same test for many directions, with the spinning models' elevation limits turned into sines once.
+class FieldOfView {
+ public:
+  explicit FieldOfView(const LidarModel& model);
+  bool contains(const Eigen::Vector3d& direction) const;
+
+ private:
+  const LidarModel& model_;
+  double sin_lowest_ = 0, sin_highest_ = 0;
+};
+
+/// Whether an azimuth (radians, counter-clockwise from x) lies in a window of degrees as in LidarModel.
+bool inAzimuthWindow(const std::array<double, 2>& window_deg, double azimuth);
 
 }  // namespace raves::sim

@@ -1,7 +1,9 @@
 #include "raves/sim/mounting.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "raves/core/error.hpp"
 
@@ -18,21 +20,47 @@ Eigen::Isometry3d defaultMounting() {
   return T_lidar_camera.inverse();
 }
 
-double overlapFraction(const CameraModel& camera, const LidarModel& lidar, const Eigen::Matrix3d& R_camera_lidar) {
+namespace {
+
+// The bearings of the imaged pixels of a 64 x 48 grid: the sample the overlap is measured on.
+std::vector<Eigen::Vector3d> gridBearings(const CameraModel& camera) {
   constexpr int kCols = 64, kRows = 48;
-  int imaged = 0, covered = 0;
+  std::vector<Eigen::Vector3d> bearings;
   for (int j = 0; j < kRows; ++j)
     for (int i = 0; i < kCols; ++i) {
       const Eigen::Vector2d px((i + 0.5) * camera.width() / kCols - 0.5, (j + 0.5) * camera.height() / kRows - 0.5);
-      const auto bearing = camera.unproject(px);
-      if (!bearing) continue;
-      ++imaged;
-      if (inFieldOfView(lidar, R_camera_lidar.transpose() * *bearing)) ++covered;
+      if (const auto bearing = camera.unproject(px)) bearings.push_back(*bearing);
     }
-  return imaged ? double(covered) / imaged : 0.0;
+  return bearings;
+}
+
+// The overlap for R_camera_lidar, or any value below `floor` as soon as it can no longer reach `floor`.
+double overlapOrBelow(const std::vector<Eigen::Vector3d>& bearings, const LidarModel& lidar, const Eigen::Matrix3d& R_camera_lidar,
+                      double floor) {
+  if (bearings.empty()) return 0.0;
+  const auto n = bearings.size(), needed = std::size_t(std::ceil(floor * double(n)));
+  const Eigen::Matrix3d& R = R_camera_lidar;
+  const FieldOfView fov(lidar);
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    // R^T b written out: 20000 draws of thousands of bearings, and sanitizer builds do not inline Eigen's products.
+    const Eigen::Vector3d& b = bearings[i];
+    const Eigen::Vector3d in_lidar(R(0, 0) * b.x() + R(1, 0) * b.y() + R(2, 0) * b.z(), R(0, 1) * b.x() + R(1, 1) * b.y() + R(2, 1) * b.z(),
+                                   R(0, 2) * b.x() + R(1, 2) * b.y() + R(2, 2) * b.z());
+    if (fov.contains(in_lidar)) ++covered;
+    if (covered + (n - i - 1) < needed) return double(covered) / double(n);  // cannot reach `floor` any more
+  }
+  return double(covered) / double(n);
+}
+
+}  // namespace
+
+double overlapFraction(const CameraModel& camera, const LidarModel& lidar, const Eigen::Matrix3d& R_camera_lidar) {
+  return overlapOrBelow(gridBearings(camera), lidar, R_camera_lidar, 0.0);
 }
 
 Mounting randomMounting(const CameraModel& camera, const LidarModel& lidar, double min_overlap, Rng& rng) {
+  const std::vector<Eigen::Vector3d> bearings = gridBearings(camera);
   double best = 0;
   for (int attempt = 1; attempt <= 20000; ++attempt) {
     // Normalised 4D Gaussians are uniform on the unit quaternions, hence on SO(3).
@@ -41,7 +69,8 @@ Mounting randomMounting(const CameraModel& camera, const LidarModel& lidar, doub
     Eigen::Vector3d t;
     do t = Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5));
     while (t.norm() > 0.5);
-    const double overlap = overlapFraction(camera, lidar, q.toRotationMatrix());
+    // Exact whenever it matters, above the best so far (which is below the target): the error message names it.
+    const double overlap = overlapOrBelow(bearings, lidar, q.toRotationMatrix(), best);
     best = std::max(best, overlap);
     if (overlap >= min_overlap) {
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

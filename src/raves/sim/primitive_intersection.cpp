@@ -106,16 +106,27 @@ bool intersectLocal(const Primitive& p, const Eigen::Vector3f& o, const Eigen::V
   return false;
 }
 
+// R^T v and R v, written out: they run for every primitive a ray meets, and sanitizer builds do not inline
+// Eigen's small products.
+Eigen::Vector3f toLocal(const Eigen::Matrix3f& R, const Eigen::Vector3f& v) {
+  return {R(0, 0) * v.x() + R(1, 0) * v.y() + R(2, 0) * v.z(), R(0, 1) * v.x() + R(1, 1) * v.y() + R(2, 1) * v.z(),
+          R(0, 2) * v.x() + R(1, 2) * v.y() + R(2, 2) * v.z()};
+}
+Eigen::Vector3f toWorld(const Eigen::Matrix3f& R, const Eigen::Vector3f& v) {
+  return {R(0, 0) * v.x() + R(0, 1) * v.y() + R(0, 2) * v.z(), R(1, 0) * v.x() + R(1, 1) * v.y() + R(1, 2) * v.z(),
+          R(2, 0) * v.x() + R(2, 1) * v.y() + R(2, 2) * v.z()};
+}
+
 }  // namespace
 
 bool intersectPrimitive(const Primitive& p, int index, const Ray& ray, float min_distance, float& max_distance, Hit* hit) {
-  const Eigen::Vector3f origin = ray.origin - p.position - p.velocity * ray.time;
-  const Eigen::Vector3f o = p.rotation.transpose() * origin, d = p.rotation.transpose() * ray.direction;
+  const Eigen::Vector3f o = toLocal(p.rotation, ray.origin - p.position - p.velocity * ray.time);
+  const Eigen::Vector3f d = toLocal(p.rotation, ray.direction);
   LocalHit local;
   if (!intersectLocal(p, o, d, min_distance, max_distance, local)) return false;
   max_distance = local.t;
   if (hit) {
-    Eigen::Vector3f n = (p.rotation * local.normal).normalized();
+    Eigen::Vector3f n = toWorld(p.rotation, local.normal).normalized();
     if (n.dot(ray.direction) > 0) n = -n;
     *hit = {local.t, n, local.uv, p.material, index};
   }

@@ -24,6 +24,10 @@ SimulatedCase simulate(const SimulationOptions& options) {
   c.options = options;
   c.image_frame = image_frame;
   c.lidar = lidarModel(options.lidar);
+  if (options.azimuth_window_deg) {
+    if (!c.lidar.spinning) throw InputError("--azimuth-window", "only spinning LiDARs have an azimuth window");
+    c.lidar.azimuth_window_deg = options.azimuth_window_deg;
+  }
   c.camera = makeCamera(options.camera, options.image_scale, options.image_width);
   Rng rng(hash64(options.seed, 0x51a));
 

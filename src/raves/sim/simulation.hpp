@@ -5,6 +5,7 @@
 // of world time, with T one revolution (spinning) or the integration time (rosette), so the image is taken
 // in the middle of its sweep, when a spinning LiDAR faces forward.
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -36,6 +37,7 @@ struct SimulationOptions {
   std::optional<int> image_frame;  ///< default frames / 2
   int movers = 0;
   double integration_s = 0.1;  ///< rosette LiDAR: seconds per frame (spinning ones: one revolution)
+  std::optional<std::array<double, 2>> azimuth_window_deg;  ///< spinning LiDARs, see LidarModel
 
   double image_scale = 1.0;
   std::optional<int> image_width;  ///< wins over image_scale
