@@ -35,6 +35,18 @@ double binPosition(double angle, int bins) {
 
 }  // namespace
 
+EdgeCloud subsampled(const EdgeCloud& edges, std::size_t max_points) {
+  if (edges.size() <= max_points) return edges;
+  EdgeCloud out;
+  const double stride = double(edges.size()) / max_points;
+  for (std::size_t k = 0; k < max_points; ++k) {
+    const std::size_t i = std::size_t(k * stride);
+    out.points.push_back(edges.points[i]);
+    out.directions.push_back(edges.directions[i]);
+  }
+  return out;
+}
+
 AlignmentScorer::AlignmentScorer(const ImageEdges& edges, const CameraModel& camera, double scale, double sigma_px)
     : camera_(camera.scaled(scale)) {
   const int w = camera_->width(), h = camera_->height();

@@ -21,6 +21,9 @@ struct EdgeCloud {
   std::size_t size() const { return points.size(); }
 };
 
+/// Every n-th point so that at most `max_points` remain (deterministic).
+EdgeCloud subsampled(const EdgeCloud& edges, std::size_t max_points);
+
 class AlignmentScorer {
  public:
   /// Maps at `scale` times the camera's resolution, with a proximity blur of `sigma_px` map pixels.

@@ -10,7 +10,7 @@
 #include "raves/calib/edge_pyramid.hpp"
 #include "raves/calib/lidar_edges.hpp"
 #include "raves/calib/refine_edges.hpp"
-#include "raves/calib/rotation_search.hpp"
+#include "raves/calib/first_estimate.hpp"
 #include "raves/calib/uncertainty.hpp"
 
 namespace raves {
@@ -47,19 +47,6 @@ PointCloud rangeFiltered(const PointCloud& cloud, double min_range, double max_r
   return cloud.select(keep);
 }
 
-// Every n-th point so that at most `max_points` remain (deterministic).
-EdgeCloud subsample(const EdgeCloud& edges, std::size_t max_points) {
-  if (edges.size() <= max_points) return edges;
-  EdgeCloud out;
-  const double stride = double(edges.size()) / max_points;
-  for (std::size_t k = 0; k < max_points; ++k) {
-    const std::size_t i = std::size_t(k * stride);
-    out.points.push_back(edges.points[i]);
-    out.directions.push_back(edges.directions[i]);
-  }
-  return out;
-}
-
 // Two halves of the edges on different structures: 1 m cells in a 3D checkerboard pattern.
 std::pair<EdgeCloud, EdgeCloud> splitByStructure(const EdgeCloud& edges) {
   std::pair<EdgeCloud, EdgeCloud> halves;
@@ -70,13 +57,6 @@ std::pair<EdgeCloud, EdgeCloud> splitByStructure(const EdgeCloud& edges) {
     half.directions.push_back(edges.directions[i]);
   }
   return halves;
-}
-
-// Pixels per radian near the image centre, for choosing blur widths in angular terms.
-double pixelsPerRadian(const CameraModel& camera) {
-  const auto a = camera.project({0.0, 0.0, 1.0});
-  const auto b = camera.project({std::tan(0.01), 0.0, 1.0});
-  return (a && b) ? (*b - *a).norm() / 0.01 : camera.width() / 2.0;
 }
 
 }  // namespace
@@ -114,29 +94,10 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
 
   // 3. First estimate: coarse-to-fine rotation search scored by edge alignment.
   progress("search", 0.0);
-  const double f = pixelsPerRadian(camera);
-  // The alignment peak is only about two blur widths wide (measured on simulated scenes: coarser maps flatten
-  // it into the chance level), so the grid is scored on maps whose blur matches half its spacing.
-  const double grid_step_deg = options.initial ? 2.0 : 3.0;
-  auto scorerFor = [&](double scale, double sigma_deg) {
-    return AlignmentScorer(image_edges, camera, scale, std::max(1.0, sigma_deg * kDegToRad * f * scale));
-  };
-  const double full = std::min(1.0, 1600.0 / camera.width());  // cap the finest map at 1600 px
-  const AlignmentScorer coarse = scorerFor(std::min(full, 640.0 / camera.width()), 0.5 * grid_step_deg);
-  const AlignmentScorer middle = scorerFor(std::min(full, 960.0 / camera.width()), 0.6);
-  const AlignmentScorer fine = scorerFor(full, 0.25);
-  const EdgeCloud search_edges = subsample(lidar_edges, options.initial ? 1500 : 600);
-  RotationSearchOptions search;
-  search.grid_step_deg = grid_step_deg;
-  if (options.initial) {
-    search.around = options.initial;
-    search.around_radius_deg = options.initial_radius_deg;
-  }
-  std::vector<RotationCandidate> candidates = searchRotations(search_edges, {&coarse, &middle, &fine}, search);
-  if (options.initial) {
-    // The guess itself competes too: the search may only replace it with something that verifies better.
-    candidates.insert(candidates.begin(), {*options.initial, fine.score(search_edges, *options.initial)});
-  }
+  const FirstEstimateOptions search{options.initial, options.initial_radius_deg};
+  const SearchScorers scorers(image_edges, camera, searchGridStepDeg(search));
+  const AlignmentScorer &middle = scorers.middle, &fine = scorers.fine;
+  std::vector<RotationCandidate> candidates = findFirstEstimates(lidar_edges, scorers, search);
   clock.lap("search");
   if (candidates.empty()) return failed(result, "no rotation brings the LiDAR edges into the image");
 
@@ -147,7 +108,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   const auto [fit_intensity, held_out_intensity] = splitByStructure(edges_by_kind.intensity);
   const std::vector<EdgeGroup> fit_groups{{&fit_depth, FeatureKind::DepthEdge},
                                           {&fit_intensity, FeatureKind::IntensityLine}};
-  const EdgeCloud held_out_sample = subsample(LidarEdges{held_out_depth, held_out_intensity}.all(), 3000);
+  const EdgeCloud held_out_sample = subsampled(LidarEdges{held_out_depth, held_out_intensity}.all(), 3000);
   const std::size_t verify_count = std::min<std::size_t>(candidates.size(), 6);
   EdgeRefinementOptions refine;
   refine.optimiser.distribution_weights = options.distribution_weights;
