@@ -46,14 +46,23 @@ int main(int argc, char** argv) {
       g.translation() += Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized() * 0.5;
       options.initial = g;
     }
-    const SearchScorers scorers(image_edges, *c.camera, searchGridStepDeg(options));
+    const SearchScorers scorers(image_edges, *c.camera, options);
+    const std::vector<LineDirection> vanishing = vanishingDirections(vanishingSegments(c.image), *c.camera);
+    for (const auto& v : vanishing) {
+      // How close the truth maps the nearest LiDAR edge direction onto this vanishing direction.
+      double best = 90;
+      for (const auto& l : edgeDirections(all.directions))
+        best = std::min(best, std::acos(std::min(1.0, std::abs(v.direction.dot(truth.rotation() * l.direction)))) / kDegToRad);
+      std::printf("  vanishing direction support %.0f: %.2f deg from a LiDAR edge direction under the truth\n",
+                  v.support, best);
+    }
     Eigen::Isometry3d truth_no_t = truth;
     truth_no_t.translation().setZero();
     const EdgeCloud sample = subsampled(all, 600);
     std::printf("seed %d %s: |t| %.2f m, %zu depth + %zu intensity edges; truth scores coarse %.4f (t=0: %.4f)\n",
                 seed, sim::sceneKindName(o.scene).c_str(), truth.translation().norm(), edges.depth.size(),
                 edges.intensity.size(), scorers.coarse.score(sample, truth), scorers.coarse.score(sample, truth_no_t));
-    const auto candidates = findFirstEstimates(all, scorers, options);
+    const auto candidates = findFirstEstimates(all, vanishing, scorers, options);
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       const auto& T = candidates[i].T_camera_lidar;
       std::printf("  %2zu score %.4f rot_err %7.2f deg trans_err %5.1f cm\n", i, candidates[i].score,

@@ -94,10 +94,13 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
 
   // 3. First estimate: coarse-to-fine rotation search scored by edge alignment.
   progress("search", 0.0);
-  const FirstEstimateOptions search{options.initial, options.initial_radius_deg};
-  const SearchScorers scorers(image_edges, camera, searchGridStepDeg(search));
+  FirstEstimateOptions search;
+  search.initial = options.initial;
+  search.initial_radius_deg = options.initial_radius_deg;
+  const SearchScorers scorers(image_edges, camera, search);
   const AlignmentScorer &middle = scorers.middle, &fine = scorers.fine;
-  std::vector<RotationCandidate> candidates = findFirstEstimates(lidar_edges, scorers, search);
+  const std::vector<LineDirection> vanishing = vanishingDirections(vanishingSegments(image), camera);
+  std::vector<RotationCandidate> candidates = findFirstEstimates(lidar_edges, vanishing, scorers, search);
   clock.lap("search");
   if (candidates.empty()) return failed(result, "no rotation brings the LiDAR edges into the image");
 
@@ -109,6 +112,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   const std::vector<EdgeGroup> fit_groups{{&fit_depth, FeatureKind::DepthEdge},
                                           {&fit_intensity, FeatureKind::IntensityLine}};
   const EdgeCloud held_out_sample = subsampled(LidarEdges{held_out_depth, held_out_intensity}.all(), 3000);
+  const EdgeCloud search_sample = subsampled(lidar_edges, 1500);
   const std::size_t verify_count = std::min<std::size_t>(candidates.size(), 6);
   EdgeRefinementOptions refine;
   refine.optimiser.distribution_weights = options.distribution_weights;
@@ -120,7 +124,8 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   std::vector<Verified> verified;
   for (std::size_t i = 0; i < verify_count; ++i) {
     progress("verify", double(i) / verify_count);
-    OptimisationResult r = refineWithEdges(fit_groups, {}, pyramid, candidates[i].T_camera_lidar, refine);
+    const RotationCandidate located = searchCentre(search_sample, middle, candidates[i], 0.5, 0.1);
+    OptimisationResult r = refineWithEdges(fit_groups, {}, pyramid, located.T_camera_lidar, refine);
     // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win;
     // judged (below) per visible point, which is comparable across scenes and mountings.
     // Scored on the middle maps: LiDAR edges scatter by about half a degree (range noise, mixed points), so the

@@ -22,28 +22,43 @@ AlignmentScorer scorer(const ImageEdges& edges, const CameraModel& camera, doubl
   return AlignmentScorer(edges, camera, scale, std::max(1.0, sigma_deg * kDegToRad * pixelsPerRadian(camera) * scale));
 }
 
+// Grid spacing of the searches: finer around a guess, whose ball is small.
+double gridStepDeg(const FirstEstimateOptions& options) { return options.initial ? 2.0 : 3.0; }
+
 }  // namespace
 
 // The alignment peak is only about two blur widths wide (measured on simulated scenes: coarser maps flatten it
 // into the chance level), so the grid is scored on maps whose blur matches half its spacing.
-SearchScorers::SearchScorers(const ImageEdges& image_edges, const CameraModel& camera, double grid_step_deg)
-    : coarse(scorer(image_edges, camera, 640.0, 0.5 * grid_step_deg)),
+SearchScorers::SearchScorers(const ImageEdges& image_edges, const CameraModel& camera,
+                             const FirstEstimateOptions& options)
+    : coarse(scorer(image_edges, camera, 640.0, 0.5 * gridStepDeg(options))),
       middle(scorer(image_edges, camera, 960.0, 0.6)),
       fine(scorer(image_edges, camera, 1600.0, 0.25)) {}
 
-double searchGridStepDeg(const FirstEstimateOptions& options) { return options.initial ? 2.0 : 3.0; }
-
-std::vector<RotationCandidate> findFirstEstimates(const EdgeCloud& lidar_edges, const SearchScorers& scorers,
-                                                  const FirstEstimateOptions& options) {
+std::vector<RotationCandidate> findFirstEstimates(const EdgeCloud& lidar_edges,
+                                                  const std::vector<LineDirection>& image_directions,
+                                                  const SearchScorers& scorers, const FirstEstimateOptions& options) {
   const EdgeCloud search_edges = subsampled(lidar_edges, options.initial ? 1500 : 600);
-  RotationSearchOptions search;
-  search.grid_step_deg = searchGridStepDeg(options);
+  const std::vector<const AlignmentScorer*> levels{&scorers.coarse, &scorers.middle, &scorers.fine};
+  RotationSearchOptions uniform;
+  uniform.grid_step_deg = gridStepDeg(options);
   if (options.initial) {
-    search.around = options.initial;
-    search.around_radius_deg = options.initial_radius_deg;
+    uniform.around = options.initial;
+    uniform.around_radius_deg = options.initial_radius_deg;
   }
-  std::vector<RotationCandidate> candidates =
-      searchRotations(search_edges, {&scorers.coarse, &scorers.middle, &scorers.fine}, search);
+  std::vector<RotationCandidate> candidates = searchRotations(search_edges, levels, uniform);
+
+  RotationSearchOptions aligned = uniform;
+  aligned.rotations = directionAlignedRotations(edgeDirections(subsampled(lidar_edges, 4000).directions), image_directions,
+                                                aligned.grid_step_deg);
+  aligned.centre_radius_m = options.initial ? options.initial_centre_radius_m : options.centre_radius_m;
+  aligned.centre_step_m = options.centre_step_m;
+  aligned.peaks = 48;
+  if (!aligned.rotations.empty()) {
+    const auto more = searchRotations(search_edges, levels, aligned);
+    candidates.insert(candidates.end(), more.begin(), more.end());
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
   if (options.initial) {
     // The guess itself competes too: the search may only replace it with something that verifies better.
     candidates.insert(candidates.begin(), {*options.initial, scorers.fine.score(search_edges, *options.initial)});

@@ -1,11 +1,15 @@
 #pragma once
-// Step 2 of the pipeline: candidate first estimates, with no prior (all of SO(3)) or around a rough guess,
-// from a coarse-to-fine search scored by edge alignment. Each candidate is a pose; the verification ranks them.
+// Step 2 of the pipeline: candidate first estimates, with no prior (all of SO(3)) or around a rough guess.
+// Two searches scored by edge alignment feed one list: a uniform rotation grid from the LiDAR origin, and the
+// rotations that align a dominant LiDAR line direction with an image vanishing direction, each tried from a
+// grid of camera centres (one free angle leaves the budget to search where the camera sits). The
+// verification ranks the candidates.
 #include <Eigen/Geometry>
 #include <optional>
 #include <vector>
 
 #include "raves/calib/rotation_search.hpp"
+#include "raves/features/line_directions.hpp"
 
 namespace raves {
 
@@ -14,19 +18,23 @@ struct ImageEdges;
 struct FirstEstimateOptions {
   std::optional<Eigen::Isometry3d> initial;  ///< the rough guess, trusted within `initial_radius_deg`
   double initial_radius_deg = 25.0;
+  /// Camera centres tried by the direction-aligned search: within this radius of the LiDAR origin (of the
+  /// guess's centre when given, with `initial_centre_radius_m`), on a grid of this step.
+  double centre_radius_m = 0.5;
+  double initial_centre_radius_m = 0.75;
+  double centre_step_m = 0.25;
 };
 
 /// The alignment scorers the search and the verification share: coarse (the grid), middle, fine.
 struct SearchScorers {
-  SearchScorers(const ImageEdges& image_edges, const CameraModel& camera, double grid_step_deg);
+  SearchScorers(const ImageEdges& image_edges, const CameraModel& camera, const FirstEstimateOptions& options);
   AlignmentScorer coarse, middle, fine;
 };
 
-/// Grid spacing of the rotation search: finer around a guess, whose ball is small.
-double searchGridStepDeg(const FirstEstimateOptions& options);
-
-/// Candidates, best first; the guess (when given) is among them.
-std::vector<RotationCandidate> findFirstEstimates(const EdgeCloud& lidar_edges, const SearchScorers& scorers,
-                                                  const FirstEstimateOptions& options);
+/// Candidates, best first; the guess (when given) is among them. `image_directions` are the image's vanishing
+/// directions (camera frame).
+std::vector<RotationCandidate> findFirstEstimates(const EdgeCloud& lidar_edges,
+                                                  const std::vector<LineDirection>& image_directions,
+                                                  const SearchScorers& scorers, const FirstEstimateOptions& options);
 
 }  // namespace raves

@@ -29,7 +29,7 @@ struct EdgeRefinementOptions {
   int start_level = 99;
   /// Radii at full resolution (px at 1000 px image width, scaled with the image). Wide radii gather wrong pairs
   /// that bias the result, so the schedule ends with repeated narrow rounds.
-  std::vector<double> fine_radii_px = {4.0, 2.0, 2.0, 2.0};
+  std::vector<double> fine_radii_px = {12.0, 8.0, 4.0, 2.0, 2.0, 2.0};
   /// Rounds that would move the camera centre farther than this from where `initial` puts it are rejected:
   /// wrong associations can otherwise walk the translation off by metres, where nothing holds it.
   double max_centre_shift_m = 1.0;

@@ -37,10 +37,38 @@ std::vector<Eigen::Matrix3d> rotationGrid(double step_deg) {
   return grid;
 }
 
+std::vector<Eigen::Matrix3d> directionAlignedRotations(const std::vector<LineDirection>& lidar,
+                                                       const std::vector<LineDirection>& image, double step_deg) {
+  std::vector<Eigen::Matrix3d> rotations;
+  const int steps = std::max(1, int(std::lround(360.0 / step_deg)));
+  for (const auto& l : lidar)
+    for (const auto& c : image)
+      for (const double sign : {1.0, -1.0}) {
+        const Eigen::Vector3d target = sign * c.direction;
+        const Eigen::Matrix3d onto = Eigen::Quaterniond::FromTwoVectors(l.direction, target).toRotationMatrix();
+        for (int k = 0; k < steps; ++k)
+          rotations.push_back(Eigen::AngleAxisd(2 * std::numbers::pi * k / steps, target).toRotationMatrix() * onto);
+      }
+  return rotations;
+}
+
+std::vector<Eigen::Vector3d> centreGrid(const Eigen::Vector3d& middle, double radius_m, double step_m) {
+  const int n = step_m > 0 ? int(std::floor(radius_m / step_m + 1e-9)) : 0;
+  std::vector<Eigen::Vector3d> centres;
+  for (int x = -n; x <= n; ++x)
+    for (int y = -n; y <= n; ++y)
+      for (int z = -n; z <= n; ++z) {
+        const Eigen::Vector3d offset = step_m * Eigen::Vector3d(x, y, z);
+        if (offset.norm() <= radius_m + 1e-9) centres.push_back(middle + offset);
+      }
+  return centres;
+}
+
 RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer& scorer, RotationCandidate best,
                                   double initial_step_deg, double final_step_deg, bool with_translation,
-                                  double translation_step_m) {
+                                  double translation_step_m, double max_centre_shift_m) {
   best.score = scorer.score(edges, best.T_camera_lidar);
+  const Eigen::Vector3d start_centre = best.T_camera_lidar.inverse().translation();
   const int dims = with_translation ? 6 : 3;
   double step = initial_step_deg * kDegToRad, tstep = translation_step_m;
   while (step >= final_step_deg * kDegToRad * 0.999) {
@@ -57,6 +85,7 @@ RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer&
           candidate.translation() = expSO3(d.head<3>()) * candidate.translation();
         } else {
           candidate.translation() += d.tail<3>();
+          if ((candidate.inverse().translation() - start_centre).norm() > max_centre_shift_m) continue;
         }
         const double s = scorer.score(edges, candidate);
         if (s > best.score) {
@@ -71,21 +100,53 @@ RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer&
   return best;
 }
 
+RotationCandidate searchCentre(const EdgeCloud& edges, const AlignmentScorer& scorer, RotationCandidate best,
+                               double radius_m, double step_m) {
+  best.score = scorer.score(edges, best.T_camera_lidar);
+  for (int round = 0; round < 3; ++round) {
+    const Eigen::Matrix3d R = best.T_camera_lidar.rotation();
+    const std::vector<Eigen::Vector3d> centres =
+        centreGrid(best.T_camera_lidar.inverse().translation(), radius_m, step_m);
+    std::vector<double> scores(centres.size());
+    tbb::parallel_for(std::size_t(0), centres.size(), [&](std::size_t i) {
+      Eigen::Isometry3d T = best.T_camera_lidar;
+      T.translation() = -(R * centres[i]);
+      scores[i] = scorer.score(edges, T);
+    });
+    const std::size_t top = std::max_element(scores.begin(), scores.end()) - scores.begin();
+    if (scores[top] > best.score) {
+      best.T_camera_lidar.translation() = -(R * centres[top]);
+      best.score = scores[top];
+    }
+    best = polishCandidate(edges, scorer, best, 1.0, 0.125);
+    radius_m /= 3;
+    step_m /= 3;
+  }
+  return best;
+}
+
 std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std::vector<const AlignmentScorer*>& scorers,
                                                const RotationSearchOptions& options) {
-  std::vector<Eigen::Matrix3d> grid = rotationGrid(options.grid_step_deg);
-  Eigen::Isometry3d base = options.around.value_or(Eigen::Isometry3d::Identity());
+  std::vector<Eigen::Matrix3d> grid = options.rotations.empty() ? rotationGrid(options.grid_step_deg) : options.rotations;
+  Eigen::Vector3d middle = Eigen::Vector3d::Zero();
   if (options.around) {
     std::erase_if(grid, [&](const Eigen::Matrix3d& R) {
       return rotationAngleDeg(R * options.around->rotation().transpose()) > options.around_radius_deg;
     });
     grid.push_back(options.around->rotation());
+    middle = options.around->inverse().translation();
   }
+  const std::vector<Eigen::Vector3d> centres = centreGrid(middle, options.centre_radius_m, options.centre_step_m);
+  // Each rotation keeps its best centre: peaks are then distinct rotations, each with where it looks from.
   std::vector<RotationCandidate> scored(grid.size());
   tbb::parallel_for(std::size_t(0), grid.size(), [&](std::size_t i) {
-    Eigen::Isometry3d T = base;
-    T.linear() = grid[i];
-    scored[i] = {T, scorers.front()->score(edges, T)};
+    for (const Eigen::Vector3d& c : centres) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = grid[i];
+      T.translation() = -(grid[i] * c);
+      const double s = scorers.front()->score(edges, T);
+      if (s > scored[i].score || &c == &centres.front()) scored[i] = {T, s};
+    }
   });
   std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
 
@@ -105,7 +166,8 @@ std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std
     double step = options.grid_step_deg / 2;
     for (std::size_t level = 0; level < scorers.size(); ++level) {
       const double final_step = step / 4;
-      peaks[i] = polishCandidate(edges, *scorers[level], peaks[i], step, final_step);
+      peaks[i] = polishCandidate(edges, *scorers[level], peaks[i], step, final_step, centres.size() > 1,
+                                 options.centre_step_m * step / options.grid_step_deg, options.centre_step_m);
       step = final_step;
     }
   });

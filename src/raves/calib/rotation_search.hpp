@@ -1,11 +1,14 @@
 #pragma once
-// The matcher-free route to a first rotation: score every rotation of a grid over SO(3) (or a ball around a
-// given guess) by edge alignment, keep the distinct best peaks, and polish each on finer maps.
+// The matcher-free route to a first estimate: score every rotation of a grid over SO(3) (or a ball around a
+// given guess), from each of a few camera centres, by edge alignment; keep the distinct best peaks and polish
+// each on finer maps. Centres matter: a camera 0.4 m from the LiDAR sees near structure 5-10 degrees away
+// from where a shared centre would put it (measured on simulated rooms), more than the search's blur.
 #include <Eigen/Geometry>
 #include <optional>
 #include <vector>
 
 #include "raves/calib/alignment_score.hpp"
+#include "raves/features/line_directions.hpp"
 
 namespace raves {
 
@@ -16,12 +19,26 @@ struct RotationCandidate {
 
 struct RotationSearchOptions {
   double grid_step_deg = 6.0;   ///< spacing of the coarse grid (optical-axis directions x roll angles)
+  /// Scored instead of the uniform grid when given (their spacing should be about `grid_step_deg`).
+  std::vector<Eigen::Matrix3d> rotations;
   int peaks = 16;               ///< distinct peaks kept from the coarse grid
   double min_peak_separation_deg = 12.0;
-  /// Only rotations within this angle of `around` (when given); the translation of `around` is used throughout.
+  /// Only rotations within this angle of `around` (when given).
   std::optional<Eigen::Isometry3d> around;
   double around_radius_deg = 25.0;
+  /// Camera centres tried with every rotation: a cubic grid of `centre_step_m` spacing within
+  /// `centre_radius_m` of the LiDAR origin (or of `around`'s camera centre); a zero radius tries that one only.
+  double centre_radius_m = 0.0;
+  double centre_step_m = 0.25;
 };
+
+/// Rotations that turn one of the LiDAR's line directions onto one of the image's vanishing directions (either
+/// sign), at every `step_deg` about that direction: a one-parameter family per pair.
+std::vector<Eigen::Matrix3d> directionAlignedRotations(const std::vector<LineDirection>& lidar,
+                                                       const std::vector<LineDirection>& image, double step_deg);
+
+/// The camera centres (LiDAR frame) a search tries.
+std::vector<Eigen::Vector3d> centreGrid(const Eigen::Vector3d& middle, double radius_m, double step_m);
 
 /// Rotations of a near-uniform grid over SO(3) with about `step_deg` spacing: optical-axis directions on a
 /// Fibonacci sphere times evenly spaced roll angles. Each maps LiDAR axes to camera axes.
@@ -32,9 +49,17 @@ std::vector<Eigen::Matrix3d> rotationGrid(double step_deg);
 std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std::vector<const AlignmentScorer*>& scorers,
                                                const RotationSearchOptions& options);
 
-/// Pattern search over small rotations (and optionally translations) that raises `scorer`'s score.
+/// Pattern search over small rotations (and optionally translations) that raises `scorer`'s score. Translation
+/// steps never take the camera centre farther than `max_centre_shift_m` from where `start` has it: the score
+/// alone would let it wander onto coincidental alignments.
 RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer& scorer, RotationCandidate start,
                                   double initial_step_deg, double final_step_deg, bool with_translation = false,
-                                  double translation_step_m = 0.05);
+                                  double translation_step_m = 0.05, double max_centre_shift_m = 0.2);
+
+/// Exhaustive search for the camera centre with the rotation held: every centre of a `step_m` grid within
+/// `radius_m` of the start's, then twice more on grids a third as wide around the best, each followed by a
+/// rotation polish. The score resolves centres the pattern search would walk past.
+RotationCandidate searchCentre(const EdgeCloud& edges, const AlignmentScorer& scorer, RotationCandidate start,
+                               double radius_m, double step_m);
 
 }  // namespace raves
