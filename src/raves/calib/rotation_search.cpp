@@ -100,10 +100,12 @@ RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer&
   return best;
 }
 
-RotationCandidate searchCentre(const EdgeCloud& edges, const AlignmentScorer& scorer, RotationCandidate best,
-                               double radius_m, double step_m) {
-  best.score = scorer.score(edges, best.T_camera_lidar);
-  for (int round = 0; round < 3; ++round) {
+RotationCandidate searchCentre(const EdgeCloud& edges, const std::vector<const AlignmentScorer*>& scorers,
+                               RotationCandidate start, double radius_m, double step_m) {
+  RotationCandidate best = start;
+  for (const AlignmentScorer* round_scorer : scorers) {
+    const AlignmentScorer& scorer = *round_scorer;
+    best.score = scorer.score(edges, best.T_camera_lidar);
     const Eigen::Matrix3d R = best.T_camera_lidar.rotation();
     const std::vector<Eigen::Vector3d> centres =
         centreGrid(best.T_camera_lidar.inverse().translation(), radius_m, step_m);
@@ -122,7 +124,10 @@ RotationCandidate searchCentre(const EdgeCloud& edges, const AlignmentScorer& sc
     radius_m /= 3;
     step_m /= 3;
   }
-  return best;
+  // A blurred score's peak can sit decimetres from the sharp one: keep the start when, polished, it scores
+  // better on the finest map.
+  const RotationCandidate kept = polishCandidate(edges, *scorers.back(), start, 1.0, 0.125);
+  return kept.score > best.score ? kept : best;
 }
 
 std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std::vector<const AlignmentScorer*>& scorers,

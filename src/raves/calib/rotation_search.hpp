@@ -57,9 +57,11 @@ RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer&
                                   double translation_step_m = 0.05, double max_centre_shift_m = 0.2);
 
 /// Exhaustive search for the camera centre with the rotation held: every centre of a `step_m` grid within
-/// `radius_m` of the start's, then twice more on grids a third as wide around the best, each followed by a
-/// rotation polish. The score resolves centres the pattern search would walk past.
-RotationCandidate searchCentre(const EdgeCloud& edges, const AlignmentScorer& scorer, RotationCandidate start,
-                               double radius_m, double step_m);
+/// `radius_m` of the start's, then on grids a third as wide around the best, one round per scorer (coarse to
+/// fine: the wide grid needs a blur that sees decimetres, the narrow ones the sharp peak), each round followed
+/// by a rotation polish; the start itself (polished) wins when it scores better on the last scorer. The
+/// score resolves centres the pattern search would walk past.
+RotationCandidate searchCentre(const EdgeCloud& edges, const std::vector<const AlignmentScorer*>& scorers,
+                               RotationCandidate start, double radius_m, double step_m);
 
 }  // namespace raves
