@@ -65,16 +65,18 @@ class WireWriter {
   std::string out_;
 };
 
-/// A PointCloud2 field: name, offset, datatype (7 float32, 8 float64, 4 uint16, 6 uint32, 2 uint8 ...).
+/// A PointCloud2 field: name, offset, datatype (7 float32, 8 float64, 4 uint16, 6 uint32, 2 uint8 ...), count.
 struct TestField {
   std::string name;
   std::uint32_t offset;
   std::uint8_t datatype;
+  std::uint32_t count = 1;
 };
 
+/// `row_step` 0: rows packed (point_step * width).
 inline std::string pointCloud2(Wire wire, std::int64_t stamp_ns, std::uint32_t width, std::uint32_t height,
                                const std::vector<TestField>& fields, std::uint32_t point_step, const std::string& data,
-                               bool big_endian = false) {
+                               bool big_endian = false, std::uint32_t row_step = 0) {
   WireWriter w(wire);
   w.header(stamp_ns, "lidar");
   w.u32(height);
@@ -84,11 +86,11 @@ inline std::string pointCloud2(Wire wire, std::int64_t stamp_ns, std::uint32_t w
     w.string(f.name);
     w.u32(f.offset);
     w.u8(f.datatype);
-    w.u32(1);
+    w.u32(f.count);
   }
   w.u8(big_endian);
   w.u32(point_step);
-  w.u32(point_step * width);
+  w.u32(row_step ? row_step : point_step * width);
   w.bytes(data);
   w.u8(0);  // is_dense false
   return w.take();

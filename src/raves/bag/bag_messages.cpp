@@ -153,11 +153,13 @@ ImageU8 fromRawImage(const ImageMsg& m, const std::string& source) {
 
 MessageKind messageKind(const std::string& type) {
   const std::string t = rosOneSpelling(type);
-  if (t == "sensor_msgs/PointCloud2" || isLivox(t)) return MessageKind::Cloud;
+  if (isPointCloud2(t) || isLivox(t)) return MessageKind::Cloud;
   if (t == "sensor_msgs/Image" || t == "sensor_msgs/CompressedImage") return MessageKind::Image;
   if (t == "sensor_msgs/CameraInfo") return MessageKind::CameraInfo;
   return MessageKind::Unsupported;
 }
+
+bool isPointCloud2(const std::string& type) { return rosOneSpelling(type) == "sensor_msgs/PointCloud2"; }
 
 const char* kindName(MessageKind kind) {
   switch (kind) {

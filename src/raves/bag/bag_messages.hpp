@@ -18,6 +18,8 @@ enum class MessageKind { Cloud, Image, CameraInfo, Unsupported };
 /// The kind of a recorded type, ROS 1 or ROS 2 spelling ("sensor_msgs/Image", "sensor_msgs/msg/Image").
 MessageKind messageKind(const std::string& type);
 const char* kindName(MessageKind kind);  ///< "lidar", "image", "camera_info", "other"
+/// sensor_msgs/PointCloud2 in either spelling (the other cloud type is Livox's CustomMsg).
+bool isPointCloud2(const std::string& type);
 
 struct DecodedCloud {
   PointCloud cloud;

@@ -7,10 +7,10 @@
 #include <map>
 
 #include "raves/bag/bag_messages.hpp"
+#include "raves/bag/cloud_pcd.hpp"
 #include "raves/core/error.hpp"
 #include "raves/io/camera_io.hpp"
 #include "raves/io/image_io.hpp"
-#include "raves/io/point_cloud_io.hpp"
 
 namespace raves {
 
@@ -57,16 +57,16 @@ std::string numbered(std::size_t index, std::int64_t stamp_ns, const char* exten
 }
 
 /// Writes one message's file and returns its manifest entry (null for a repeated camera_info).
-nlohmann::json writeMessage(const BagReader& bag, const BagMessage& m, TopicOutput& out) {
+/// `buffer`: storage reused from message to message.
+nlohmann::json writeMessage(const BagReader& bag, const BagMessage& m, TopicOutput& out, std::string& buffer) {
   const std::size_t index = out.messages.size();
   nlohmann::json entry = {{"time_ns", m.time_ns}};
   switch (out.kind) {
     case MessageKind::Cloud: {
-      const DecodedCloud cloud = decodeCloud(bag, m);
-      entry["file"] = numbered(index, cloud.stamp_ns, ".pcd");
-      entry["stamp_ns"] = cloud.stamp_ns;
-      entry["points"] = cloud.cloud.size();
-      writePcd(out.directory / entry["file"].get<std::string>(), cloud.cloud);
+      const std::int64_t stamp_ns = headerStampNs(bag, m);
+      entry["file"] = numbered(index, stamp_ns, ".pcd");
+      entry["stamp_ns"] = stamp_ns;
+      entry["points"] = writeCloudPcd(bag, m, out.directory / entry["file"].get<std::string>(), buffer);
       break;
     }
     case MessageKind::Image: {
@@ -114,10 +114,11 @@ ExtractSummary extractBag(BagReader& bag, const ExtractOptions& options) {
     if (ec) throw InputError(out.directory.string(), "cannot create the directory: " + ec.message());
   }
   ExtractSummary summary;
+  std::string buffer;
   if (!outputs.empty())
     bag.read(filter, [&](const BagMessage& m) {
       TopicOutput& out = outputs.at(m.topic->name);
-      nlohmann::json entry = writeMessage(bag, m, out);
+      nlohmann::json entry = writeMessage(bag, m, out, buffer);
       if (!entry.is_null()) {
         out.messages.push_back(std::move(entry));
         ++summary.messages;

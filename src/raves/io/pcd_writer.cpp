@@ -7,6 +7,7 @@
 #include "raves/core/error.hpp"
 #include "raves/io/cloud_columns.hpp"
 #include "raves/io/file_bytes.hpp"
+#include "raves/io/pcd_header.hpp"
 #include "raves/io/point_cloud_io.hpp"
 
 namespace raves {
@@ -14,18 +15,9 @@ namespace raves {
 namespace {
 
 std::string header(const std::vector<io_detail::OutColumn>& columns, std::size_t n, const char* data) {
-  std::string fields, sizes, types, counts;
-  for (const auto& col : columns) {
-    const char type = col.type.kind == io_detail::ScalarType::Float ? 'F'
-                    : col.type.kind == io_detail::ScalarType::Unsigned ? 'U' : 'I';
-    fields.append(" ").append(col.name);
-    sizes.append(" ").append(std::to_string(col.type.size));
-    types.append(" ").push_back(type);
-    counts.append(" 1");
-  }
-  return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS" + fields + "\nSIZE" + sizes + "\nTYPE" + types +
-         "\nCOUNT" + counts + "\nWIDTH " + std::to_string(n) + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " +
-         std::to_string(n) + "\nDATA " + data + "\n";
+  std::vector<io_detail::PcdFieldSpec> fields;
+  for (const auto& col : columns) fields.push_back({col.name, col.type});
+  return io_detail::pcdHeader(fields, n, data);
 }
 
 /// binary_compressed: the columns one after another (struct of arrays), LZF-compressed, behind two sizes.
