@@ -1,7 +1,8 @@
 // Extraction of a large recording: generates a ROS 1 bag (default 2 GB: 64x1024-point clouds and 1024x768 mono8
 // images, 10 Hz each) in the temporary directory, runs `raves-calib extract` on it as a child process and prints
 // throughput and the child's peak resident memory, which must stay far below the bag's size. Everything it writes
-// is deleted afterwards. Usage: bench_bag_extract [GIGABYTES] [none|lz4|bz2]
+// is deleted afterwards. Usage: bench_bag_extract [GIGABYTES] [none|lz4|bz2] [CLI...] (further raves-calib
+// binaries, e.g. an older build, are measured on the same bag after this build's).
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "bag_writers.hpp"
 
@@ -104,19 +106,24 @@ int main(int argc, char** argv) {
               codec.empty() ? "uncompressed" : codec.c_str(), write_s, bag_mb / write_s);
 
   std::fflush(stdout);
-  const std::string cli = RAVES_CLI_PATH;
   report("reading the file (cat)", runChild("cat '" + bag.string() + "' > /dev/null"), bag_mb);
-  report("info", runChild("'" + cli + "' info '" + bag.string() + "' > /dev/null"), bag_mb);
-  report("extract clouds only (PCD)",
-         runChild("'" + cli + "' -q extract --bag '" + bag.string() + "' --out '" + out.string() + "_points' --topics /points"),
-         bag_mb);
-  std::filesystem::remove_all(out.string() + "_points");
-  report("extract all (PCD + PNG + camera.yaml)",
-         runChild("'" + cli + "' -q extract --bag '" + bag.string() + "' --out '" + out.string() + "'"), bag_mb);
-  std::uintmax_t written = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(out))
-    if (e.is_regular_file()) written += e.file_size();
-  std::printf("written: %.0f MB\n", double(written) * 1e-6);
+  std::vector<std::string> clis = {RAVES_CLI_PATH};
+  for (int i = 3; i < argc; ++i) clis.push_back(argv[i]);
+  for (const std::string& cli : clis) {
+    std::printf("%s:\n", cli.c_str());
+    report("  info", runChild("'" + cli + "' info '" + bag.string() + "' > /dev/null"), bag_mb);
+    report("  extract clouds only (PCD)",
+           runChild("'" + cli + "' -q extract --bag '" + bag.string() + "' --out '" + out.string() + "_points' --topics /points"),
+           bag_mb);
+    std::filesystem::remove_all(out.string() + "_points");
+    report("  extract all (PCD + PNG + camera.yaml)",
+           runChild("'" + cli + "' -q extract --bag '" + bag.string() + "' --out '" + out.string() + "'"), bag_mb);
+    std::uintmax_t written = 0;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(out))
+      if (e.is_regular_file()) written += e.file_size();
+    std::printf("  written: %.0f MB\n", double(written) * 1e-6);
+    std::filesystem::remove_all(out);
+  }
   std::filesystem::remove_all(dir);
   return 0;
 }
