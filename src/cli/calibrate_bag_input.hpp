@@ -23,7 +23,9 @@ struct CalibrationInputs {
   std::unique_ptr<CameraModel> camera;
 };
 
-/// Reads the recording, logs the topics chosen and the LiDAR-image time offset; throws InputError.
+/// Reads the recording, logs the topics chosen and the LiDAR-image time offset; several clouds are accumulated
+/// when the rig stood still and built into a local map when it moved (mapping::measureRigMotion decides, and the
+/// log says which). Throws InputError.
 CalibrationInputs loadBagInputs(const BagInputOptions& options);
 
 }  // namespace raves::cli

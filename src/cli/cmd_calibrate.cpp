@@ -141,7 +141,8 @@ void addCalibrateCommand(CLI::App& app) {
                   "With --bag: camera_info topic (default: the only one)")->needs(bag);
   cmd->add_option("--start", args->bag.start, "With --bag: seconds after the recording's first message")->needs(bag);
   cmd->add_option("--duration", args->bag.duration,
-                  "With --bag: merge the clouds of this many seconds from --start (default: one cloud)")->needs(bag);
+                  "With --bag: use the clouds of this many seconds from --start, accumulated when the rig stood still, "
+                  "else built into a local map (default: one cloud)")->needs(bag);
   cmd->add_option("--out", args->out, "Output directory for calibration.json/.yaml, overlays, heat map, coloured cloud")
       ->required();
   cmd->add_option("--initial", args->initial,

@@ -1,5 +1,5 @@
 // End to end: extract writes files that read back to the recorded values; info describes recordings;
-// the calibration input picks topics, merges a window and reports the time offset to the nearest image.
+// the calibration input picks topics, reads a window's clouds and reports the time offset to the nearest image.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -90,7 +90,7 @@ TEST(ExtractCli, CalibrateFromABagListsTopicsWhenItCannotChoose) {
   EXPECT_TRUE(test::contains(neither.output, "give --cloud, --image and --camera, or --bag")) << neither.output;
 }
 
-TEST(CalibrationInput, ChoosesTopicsMergesWindowAndFindsNearestImage) {
+TEST(CalibrationInput, ChoosesTopicsReadsWindowAndFindsNearestImage) {
   const auto dir = test::scratchDir();
   const auto bag = openBag(test::writeSample(Format::Ros2Sqlite, dir));
   // Two lidar kinds (PointCloud2 and Livox) and two image topics: the choice must be given.
@@ -109,7 +109,7 @@ TEST(CalibrationInput, ChoosesTopicsMergesWindowAndFindsNearestImage) {
   const BagTopics given{"/lidar/points", "/camera/image", ""};
   const BagCalibrationInput one = loadCalibrationInput(*bag, given, {0.15, std::nullopt}, true);
   EXPECT_EQ(one.topics.camera_info, "/camera/camera_info");
-  EXPECT_EQ(one.clouds, 1u);
+  EXPECT_EQ(one.sweeps.size(), 1u);
   EXPECT_EQ(one.lidar_stamp_ns, test::cloudStamp(2));  // the first cloud at or after +0.15 s
   EXPECT_EQ(one.image_stamp_ns, test::imageStamp(1));  // images at +0.02, +0.16, +0.30 s: +0.16 is nearest +0.2
   EXPECT_NEAR(one.time_offset_s(), -0.040005, 1e-9);
@@ -117,9 +117,13 @@ TEST(CalibrationInput, ChoosesTopicsMergesWindowAndFindsNearestImage) {
   EXPECT_EQ(one.camera->width(), 640);
 
   const BagCalibrationInput all = loadCalibrationInput(*bag, given, {0.0, 1.0}, false);
-  EXPECT_EQ(all.clouds, std::size_t(test::kClouds));
-  EXPECT_EQ(all.cloud.size(), std::size_t(test::kClouds * (test::kCloudPoints - 1)));
-  EXPECT_EQ(all.lidar_stamp_ns, test::cloudStamp(2));  // the middle cloud
+  ASSERT_EQ(all.sweeps.size(), std::size_t(test::kClouds));
+  for (const PointCloud& sweep : all.sweeps) EXPECT_EQ(sweep.size(), std::size_t(test::kCloudPoints - 1));
+  EXPECT_EQ(all.sweep_stamps_ns[1], test::cloudStamp(1));
+  // The image nearest the middle cloud (+0.2 s) is the one at +0.16 s, and the cloud nearest that is the middle one.
+  EXPECT_EQ(all.image_stamp_ns, test::imageStamp(1));
+  EXPECT_EQ(all.image_sweep, 2u);
+  EXPECT_EQ(all.lidar_stamp_ns, test::cloudStamp(2));
   EXPECT_EQ(all.camera, nullptr);
 }
 

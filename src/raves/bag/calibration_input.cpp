@@ -44,16 +44,15 @@ BagCalibrationInput loadCalibrationInput(BagReader& bag, const BagTopics& given,
 
   MessageFilter clouds = windowFilter(bag, window);
   clouds.topics = {input.topics.lidar};
-  std::vector<std::int64_t> stamps;
+  std::vector<std::int64_t>& stamps = input.sweep_stamps_ns;
   bag.read(clouds, [&](const BagMessage& m) {
     DecodedCloud decoded = decodeCloud(bag, m);
-    input.cloud.append(decoded.cloud);
+    input.sweeps.push_back(std::move(decoded.cloud));
     stamps.push_back(decoded.stamp_ns);
     return window.duration_s.has_value();  // without a duration, the first cloud alone
   });
   if (stamps.empty())
     throw InputError(bag.source(), "topic " + input.topics.lidar + " has no message in the chosen time window");
-  input.clouds = stamps.size();
   input.lidar_stamp_ns = stamps[stamps.size() / 2];
 
   // The nearest image by header stamp over the whole recording; only the best candidate's bytes are kept.
@@ -73,6 +72,10 @@ BagCalibrationInput loadCalibrationInput(BagReader& bag, const BagTopics& given,
   if (!best) throw InputError(bag.source(), "topic " + input.topics.image + " has no message");
   best->data = best_bytes;
   input.image = decodeImage(bag, *best).image;
+  for (std::size_t k = 0; k < stamps.size(); ++k)
+    if (std::llabs(stamps[k] - input.image_stamp_ns) < std::llabs(stamps[input.image_sweep] - input.image_stamp_ns))
+      input.image_sweep = k;
+  input.lidar_stamp_ns = stamps[input.image_sweep];
 
   if (with_camera_info) {
     MessageFilter info;

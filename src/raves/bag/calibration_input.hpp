@@ -1,9 +1,10 @@
 #pragma once
 // What `calibrate --bag` needs from a recording: the LiDAR, image and camera_info topics (chosen automatically
-// when there is one of each kind), the clouds of a time window merged, and the image nearest the LiDAR time.
+// when there is one of each kind), the clouds of a time window, and the image nearest the LiDAR time.
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "raves/bag/bag_reader.hpp"
 #include "raves/bag/bag_window.hpp"
@@ -23,11 +24,12 @@ BagTopics chooseTopics(const BagReader& bag, const BagTopics& given, bool with_c
 
 struct BagCalibrationInput {
   BagTopics topics;
-  PointCloud cloud;              ///< the window's clouds, merged (a static rig is assumed)
-  std::size_t clouds = 0;        ///< how many were merged
-  ImageU8 image;                 ///< the image whose stamp is nearest `lidar_stamp_ns`
-  std::unique_ptr<CameraModel> camera;  ///< from the first camera_info message (when asked for)
-  std::int64_t lidar_stamp_ns = 0;  ///< header stamp of the window's middle cloud
+  std::vector<PointCloud> sweeps;           ///< the window's clouds in recording order
+  std::vector<std::int64_t> sweep_stamps_ns;  ///< their header stamps
+  std::size_t image_sweep = 0;              ///< the sweep whose stamp is nearest the image's
+  ImageU8 image;                            ///< the image whose stamp is nearest the window's middle cloud
+  std::unique_ptr<CameraModel> camera;      ///< from the first camera_info message (when asked for)
+  std::int64_t lidar_stamp_ns = 0;          ///< the stamp of the image sweep
   std::int64_t image_stamp_ns = 0;
   double time_offset_s() const { return double(image_stamp_ns - lidar_stamp_ns) * 1e-9; }
 };
