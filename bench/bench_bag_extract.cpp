@@ -107,6 +107,9 @@ int main(int argc, char** argv) {
 
   std::fflush(stdout);
   report("reading the file (cat)", runChild("cat '" + bag.string() + "' > /dev/null"), bag_mb);
+  // Writing as much as the bag into the page cache: on a virtual machine that costs far more than reading it.
+  report("copying the file (cp)", runChild("cp '" + bag.string() + "' '" + bag.string() + ".copy'"), bag_mb);
+  std::filesystem::remove(bag.string() + ".copy");
   std::vector<std::string> clis = {RAVES_CLI_PATH};
   for (int i = 3; i < argc; ++i) clis.push_back(argv[i]);
   for (const std::string& cli : clis) {
