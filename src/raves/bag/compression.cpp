@@ -101,6 +101,12 @@ void decompress(Codec codec, std::string_view compressed, std::uint64_t expected
   }
 }
 
+void decompressChunk(Codec codec, std::string& compressed, std::uint64_t expected_size, std::string& out,
+                     const std::string& source) {
+  if (codec == Codec::None && compressed.size() == expected_size) std::swap(compressed, out);
+  else decompress(codec, compressed, expected_size, out, source);
+}
+
 std::uint64_t zstdFrameSize(std::string_view frame, const std::string& source) {
   const unsigned long long size = ZSTD_getFrameContentSize(frame.data(), frame.size());
   if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN)

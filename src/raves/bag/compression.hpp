@@ -14,6 +14,11 @@ enum class Codec { None, Bz2, Lz4, Zstd };
 void decompress(Codec codec, std::string_view compressed, std::uint64_t expected_size, std::string& out,
                 const std::string& source);
 
+/// As decompress, for a chunk read into `compressed`: an uncompressed chunk is swapped into `out`, not copied
+/// (`compressed` then holds `out`'s old storage, for the next read).
+void decompressChunk(Codec codec, std::string& compressed, std::uint64_t expected_size, std::string& out,
+                     const std::string& source);
+
 /// The decompressed size a zstd frame states (ROS 2 compresses each message as one frame); InputError when unstated.
 std::uint64_t zstdFrameSize(std::string_view frame, const std::string& source);
 

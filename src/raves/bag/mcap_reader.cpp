@@ -154,7 +154,7 @@ class McapReader final : public BagReader {
     const Codec codec = compression.empty() ? Codec::None : compression == "lz4" ? Codec::Lz4
                         : compression == "zstd" ? Codec::Zstd : throw InputError(source_, "unknown chunk compression '" + compression + "'");
     file_.readInto(compressed, records_at, records_size, "chunk records");
-    decompress(codec, compressed, uncompressed, records, source_);
+    decompressChunk(codec, compressed, uncompressed, records, source_);
     return walkChunkRecords(records, on_message);
   }
 

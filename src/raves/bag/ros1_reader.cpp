@@ -102,7 +102,7 @@ class Ros1Reader final : public BagReader {
       ByteCursor context(header_bytes, source_);
       if (record.op(context) != Chunk) context.fail("a chunk info points at a record that is not a chunk");
       file_.readInto(compressed, record.data_offset, record.data_size, "chunk data");
-      decompress(codec(record.field("compression", context), context), compressed,
+      decompressChunk(codec(record.field("compression", context), context), compressed,
                  record.number<std::uint32_t>("size", context), chunk_, source_);
       if (!visitChunk(filter, visit)) return;
     }
