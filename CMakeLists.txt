@@ -56,7 +56,7 @@ raves_module(features DEPS raves_core raves_render PRIVATE_DEPS ${OpenCV_LIBS} T
 raves_module(matching DEPS raves_core raves_render PRIVATE_DEPS ${OpenCV_LIBS})
 raves_module(calib DEPS raves_core raves_render raves_features PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
 raves_module(eval DEPS raves_core raves_render raves_calib PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
-raves_module(bag DEPS raves_core raves_io PRIVATE_DEPS ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json SQLite::SQLite3 BZip2::BZip2 PkgConfig::LZ4
+raves_module(bag DEPS raves_core raves_io PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb yaml-cpp nlohmann_json::nlohmann_json SQLite::SQLite3 BZip2::BZip2 PkgConfig::LZ4
              PkgConfig::ZSTD)
 raves_module(mapping DEPS raves_core PRIVATE_DEPS TBB::tbb nanoflann::nanoflann nlohmann_json::nlohmann_json)
 raves_module(report DEPS raves_core raves_io raves_calib raves_eval PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json yaml-cpp)

@@ -11,7 +11,6 @@
 
 #include "raves/bag/bag_messages.hpp"
 #include "raves/bag/cloud_pcd.hpp"
-#include "raves/bag/wire_reader.hpp"
 #include "raves/io/point_cloud_io.hpp"
 #include "sample_recording.hpp"
 
@@ -109,24 +108,18 @@ TEST(CloudPcd, CopiedRowsReadBackAsTheConvertedCloud) {
   std::map<std::string, Layout> by_topic;
   for (const Layout& l : layouts()) by_topic[l.topic] = l;
 
-  std::string buffer;
   std::size_t visited = 0;
   bag->read({}, [&](const BagMessage& m) {
     const Layout& l = by_topic.at(m.topic->name);
     ++visited;
-    const auto wire = bag_detail::makeWireReader(m.topic->wire, m.data, "test");
-    std::string copy;
-    std::size_t copied_points = 0;
-    EXPECT_EQ(bag_detail::recordedCloudPcd(bag_detail::readPointCloud2(*wire), copy, copied_points), l.copied) << l.topic;
-
+    const CloudPcd pcd = cloudPcd(*bag, m);
+    EXPECT_EQ(pcd.copied, l.copied) << l.topic;
     const DecodedCloud converted = decodeCloud(*bag, m);
     EXPECT_LT(converted.cloud.size(), std::size_t(l.width) * l.height) << l.topic << ": some points must be dropped";
     EXPECT_GT(converted.cloud.size(), std::size_t(l.width) * l.height / 4) << l.topic;
+    EXPECT_EQ(pcd.points, converted.cloud.size()) << l.topic;
     const auto path = dir / (l.topic.substr(1) + ".pcd");
-    EXPECT_EQ(writeCloudPcd(*bag, m, path, buffer), converted.cloud.size()) << l.topic;
-    if (l.copied) {
-      EXPECT_EQ(copied_points, converted.cloud.size()) << l.topic;
-    }
+    pcd.write(path);
     expectSameCloud(readPointCloud(path), converted.cloud, l.topic);
 
     const auto slow = dir / (l.topic.substr(1) + "_converted.pcd");

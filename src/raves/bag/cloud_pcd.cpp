@@ -8,13 +8,14 @@
 #include <optional>
 
 #include "raves/bag/bag_messages.hpp"
+#include "raves/bag/ros_messages.hpp"
 #include "raves/io/cloud_assembler.hpp"
 #include "raves/io/file_bytes.hpp"
 #include "raves/io/pcd_header.hpp"
 
 namespace raves {
 
-namespace bag_detail {
+using namespace bag_detail;
 
 namespace {
 
@@ -58,8 +59,11 @@ bool keeps(const char* point, const std::vector<FiniteCheck>& checks) {
   return true;
 }
 
-}  // namespace
-
+/// The binary PCD of `m` with its fields as recorded (names, types, offsets; the bytes between and after them
+/// as padding fields named "_"), holding every point except those the conversion to PointCloud drops (a
+/// non-finite coordinate, intensity, ring or time). False when PCD cannot hold the layout as it is or the
+/// message is inconsistent: big-endian, array fields, fields out of offset order or overlapping, names PCD
+/// cannot spell, no x, y and z, or too little data (`out` is then unspecified). `points` gets the points kept.
 bool recordedCloudPcd(const PointCloud2Msg& m, std::string& out, std::size_t& points) {
   using io_detail::FieldRole;
   if (m.is_bigendian || m.point_step == 0 || m.point_step > kMaxPcdRecord) return false;
@@ -121,21 +125,24 @@ bool recordedCloudPcd(const PointCloud2Msg& m, std::string& out, std::size_t& po
   return true;
 }
 
-}  // namespace bag_detail
+}  // namespace
 
-std::size_t writeCloudPcd(const BagReader& bag, const BagMessage& message, const std::filesystem::path& path,
-                          std::string& buffer) {
+void CloudPcd::write(const std::filesystem::path& path) const {
+  if (copied) io_detail::writeFileBytes(path, bytes);
+  else writePcd(path, converted);
+}
+
+CloudPcd cloudPcd(const BagReader& bag, const BagMessage& message) {
+  CloudPcd pcd;
   if (isPointCloud2(message.topic->type)) {
-    const auto in = bag_detail::makeWireReader(message.topic->wire, message.data, bag.source() + ": topic " + message.topic->name);
-    std::size_t points = 0;
-    if (bag_detail::recordedCloudPcd(bag_detail::readPointCloud2(*in), buffer, points)) {
-      io_detail::writeFileBytes(path, buffer);
-      return points;
-    }
+    const auto in = makeWireReader(message.topic->wire, message.data, bag.source() + ": topic " + message.topic->name);
+    pcd.copied = recordedCloudPcd(readPointCloud2(*in), pcd.bytes, pcd.points);
   }
-  const DecodedCloud cloud = decodeCloud(bag, message);
-  writePcd(path, cloud.cloud);
-  return cloud.cloud.size();
+  if (!pcd.copied) {
+    pcd.converted = decodeCloud(bag, message).cloud;
+    pcd.points = pcd.converted.size();
+  }
+  return pcd;
 }
 
 }  // namespace raves

@@ -7,24 +7,23 @@
 #include <string>
 
 #include "raves/bag/bag_reader.hpp"
-#include "raves/bag/ros_messages.hpp"
+#include "raves/core/point_cloud.hpp"
 
 namespace raves {
 
-namespace bag_detail {
+/// A recorded cloud message made ready to be written as binary PCD: its rows copied into the file's bytes where
+/// PCD holds its layout as it is, else converted by decodeCloud for writePcd. It owns its data, so it outlives the
+/// message (the writing can wait for another thread).
+struct CloudPcd {
+  bool copied = false;
+  std::string bytes;    ///< the whole file, when copied
+  PointCloud converted;  ///< otherwise
+  std::size_t points = 0;
+  /// Throws InputError when the file cannot be written.
+  void write(const std::filesystem::path& path) const;
+};
 
-/// The binary PCD of `m` with its fields as recorded (names, types, offsets; the bytes between and after them
-/// as padding fields named "_"), holding every point except those the conversion to PointCloud drops (a
-/// non-finite coordinate, intensity, ring or time). False when PCD cannot hold the layout as it is or the
-/// message is inconsistent: big-endian, array fields, fields out of offset order or overlapping, names PCD
-/// cannot spell, no x, y and z, or too little data (`out` is then unspecified). `points` gets the points kept.
-bool recordedCloudPcd(const PointCloud2Msg& m, std::string& out, std::size_t& points);
-
-}  // namespace bag_detail
-
-/// Writes the cloud message as a binary PCD (by recordedCloudPcd where it can, else decodeCloud and writePcd)
-/// and returns its point count; `buffer` is storage reused between calls. Throws InputError as decodeCloud does.
-std::size_t writeCloudPcd(const BagReader& bag, const BagMessage& message, const std::filesystem::path& path,
-                          std::string& buffer);
+/// Throws InputError as decodeCloud does.
+CloudPcd cloudPcd(const BagReader& bag, const BagMessage& message);
 
 }  // namespace raves

@@ -1,6 +1,8 @@
 #include "raves/bag/extract.hpp"
 
 #include <nlohmann/json.hpp>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <cstdio>
 #include <fstream>
@@ -22,6 +24,34 @@ struct TopicOutput {
   std::filesystem::path directory;
   nlohmann::json messages = nlohmann::json::array();
   bool camera_written = false;
+};
+
+/// File writes beside the reading, on the other cores: encoding a PNG costs more than everything else
+/// extraction does. Each write owns its data; at most a few per core are pending, which bounds the memory.
+class BackgroundWrites {
+ public:
+  BackgroundWrites() : limit_(2 * tbb::this_task_arena::max_concurrency()) {}
+  ~BackgroundWrites() {
+    try {
+      group_.wait();
+    } catch (...) {  // only reached while another exception unwinds; finish() reports failures
+    }
+  }
+  template <typename Write>
+  void run(Write&& write) {
+    if (pending_ >= limit_) finish();
+    group_.run(std::forward<Write>(write));
+    ++pending_;
+  }
+  /// Waits for every pending write; rethrows the first failure.
+  void finish() {
+    group_.wait();
+    pending_ = 0;
+  }
+
+ private:
+  tbb::task_group group_;
+  int limit_, pending_ = 0;
 };
 
 std::map<std::string, TopicOutput> plan(const BagReader& bag, const ExtractOptions& options) {
@@ -57,8 +87,7 @@ std::string numbered(std::size_t index, std::int64_t stamp_ns, const char* exten
 }
 
 /// Writes one message's file and returns its manifest entry (null for a repeated camera_info).
-/// `buffer`: storage reused from message to message.
-nlohmann::json writeMessage(const BagReader& bag, const BagMessage& m, TopicOutput& out, std::string& buffer) {
+nlohmann::json writeMessage(const BagReader& bag, const BagMessage& m, TopicOutput& out, BackgroundWrites& writes) {
   const std::size_t index = out.messages.size();
   nlohmann::json entry = {{"time_ns", m.time_ns}};
   switch (out.kind) {
@@ -66,14 +95,18 @@ nlohmann::json writeMessage(const BagReader& bag, const BagMessage& m, TopicOutp
       const std::int64_t stamp_ns = headerStampNs(bag, m);
       entry["file"] = numbered(index, stamp_ns, ".pcd");
       entry["stamp_ns"] = stamp_ns;
-      entry["points"] = writeCloudPcd(bag, m, out.directory / entry["file"].get<std::string>(), buffer);
+      CloudPcd pcd = cloudPcd(bag, m);
+      entry["points"] = pcd.points;
+      writes.run([path = out.directory / entry["file"].get<std::string>(), pcd = std::move(pcd)] { pcd.write(path); });
       break;
     }
     case MessageKind::Image: {
-      const DecodedImage image = decodeImage(bag, m);
+      DecodedImage image = decodeImage(bag, m);
       entry["file"] = numbered(index, image.stamp_ns, ".png");
       entry["stamp_ns"] = image.stamp_ns;
-      writeImage(out.directory / entry["file"].get<std::string>(), image.image);
+      writes.run([path = out.directory / entry["file"].get<std::string>(), image = std::move(image.image)] {
+        writeImage(path, image);
+      });
       break;
     }
     case MessageKind::CameraInfo: {
@@ -114,11 +147,11 @@ ExtractSummary extractBag(BagReader& bag, const ExtractOptions& options) {
     if (ec) throw InputError(out.directory.string(), "cannot create the directory: " + ec.message());
   }
   ExtractSummary summary;
-  std::string buffer;
+  BackgroundWrites writes;
   if (!outputs.empty())
     bag.read(filter, [&](const BagMessage& m) {
       TopicOutput& out = outputs.at(m.topic->name);
-      nlohmann::json entry = writeMessage(bag, m, out, buffer);
+      nlohmann::json entry = writeMessage(bag, m, out, writes);
       if (!entry.is_null()) {
         out.messages.push_back(std::move(entry));
         ++summary.messages;
@@ -126,6 +159,7 @@ ExtractSummary extractBag(BagReader& bag, const ExtractOptions& options) {
       }
       return true;
     });
+  writes.finish();
 
   nlohmann::json manifest = {{"bag", bag.source()}, {"format", bag.format()},
                              {"window", {{"start_s", options.window.start_s},
