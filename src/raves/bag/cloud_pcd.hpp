@@ -12,8 +12,9 @@
 namespace raves {
 
 /// A recorded cloud message made ready to be written as binary PCD: its rows copied into the file's bytes where
-/// PCD holds its layout as it is, else converted by decodeCloud for writePcd. It owns its data, so it outlives the
-/// message (the writing can wait for another thread).
+/// PCD holds its layout as it is (little-endian scalar fields in offset order, names without spaces, x y z
+/// among them; the file keeps every field, with the padding as fields named "_"), else converted by decodeCloud
+/// for writePcd. It owns its data, so it outlives the message (the writing can wait for another thread).
 struct CloudPcd {
   bool copied = false;
   std::string bytes;    ///< the whole file, when copied
