@@ -7,10 +7,13 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "raves/bag/bag_messages.hpp"
 #include "raves/bag/cloud_pcd.hpp"
+#include "raves/bag/extract.hpp"
+#include "raves/io/image_io.hpp"
 #include "raves/io/point_cloud_io.hpp"
 #include "sample_recording.hpp"
 
@@ -141,6 +144,40 @@ TEST(CloudPcd, CopiedRowsReadBackAsTheConvertedCloud) {
       << velodyne.substr(0, 200);
   EXPECT_TRUE(readPointCloud(dir / "velodyne.pcd").hasTime());
   EXPECT_TRUE(readPointCloud(dir / "ouster.pcd").hasRing());
+}
+
+// In process (the CLI tests run the release binary): every cloud and image written by the background writes
+// reads back as decoded from the bag, in recording order.
+TEST(CloudPcd, ExtractWritesEveryCloudAndImage) {
+  const auto dir = test::scratchDir();
+  const auto bag = openBag(test::writeSample(test::Format::McapLz4, dir));
+  ExtractOptions options;
+  options.out = dir / "out";
+  options.topics = {"/lidar/points", "/camera/image"};
+  const ExtractSummary summary = extractBag(*bag, options);
+  EXPECT_EQ(summary.messages, std::uint64_t(test::kClouds + test::kImages));
+  std::ifstream manifest_file(options.out / "manifest.json");
+  const nlohmann::json manifest = nlohmann::json::parse(manifest_file);
+  std::map<std::string, nlohmann::json> files;
+  for (const auto& t : manifest["topics"]) files[t["topic"]] = t["messages"];
+  std::size_t clouds = 0, images = 0;
+  MessageFilter filter;
+  filter.topics = {"/lidar/points", "/camera/image"};
+  bag->read(filter, [&](const BagMessage& m) {
+    if (m.topic->name == "/lidar/points") {
+      const auto& entry = files["/lidar/points"][clouds++];
+      const PointCloud cloud = readPointCloud(options.out / "lidar_points" / entry["file"].get<std::string>());
+      expectSameCloud(cloud, decodeCloud(*bag, m).cloud, entry["file"]);
+      EXPECT_EQ(entry["points"], cloud.size());
+    } else {
+      const auto& entry = files["/camera/image"][images++];
+      const ImageU8 image = readImage(options.out / "camera_image" / entry["file"].get<std::string>());
+      EXPECT_EQ(image.data, decodeImage(*bag, m).image.data) << entry["file"];
+    }
+    return true;
+  });
+  EXPECT_EQ(clouds, std::size_t(test::kClouds));
+  EXPECT_EQ(images, std::size_t(test::kImages));
 }
 
 }  // namespace
