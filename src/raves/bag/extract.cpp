@@ -1,16 +1,18 @@
 #include "raves/bag/extract.hpp"
 
 #include <nlohmann/json.hpp>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <cstdio>
 #include <fstream>
 #include <map>
 
 #include "raves/bag/bag_messages.hpp"
+#include "raves/bag/cloud_pcd.hpp"
 #include "raves/core/error.hpp"
 #include "raves/io/camera_io.hpp"
 #include "raves/io/image_io.hpp"
-#include "raves/io/point_cloud_io.hpp"
 
 namespace raves {
 
@@ -22,6 +24,34 @@ struct TopicOutput {
   std::filesystem::path directory;
   nlohmann::json messages = nlohmann::json::array();
   bool camera_written = false;
+};
+
+/// File writes beside the reading, on the other cores: encoding a PNG costs more than everything else
+/// extraction does. Each write owns its data; at most a few per core are pending, which bounds the memory.
+class BackgroundWrites {
+ public:
+  BackgroundWrites() : limit_(2 * tbb::this_task_arena::max_concurrency()) {}
+  ~BackgroundWrites() {
+    try {
+      group_.wait();
+    } catch (...) {  // only reached while another exception unwinds; finish() reports failures
+    }
+  }
+  template <typename Write>
+  void run(Write&& write) {
+    if (pending_ >= limit_) finish();
+    group_.run(std::forward<Write>(write));
+    ++pending_;
+  }
+  /// Waits for every pending write; rethrows the first failure.
+  void finish() {
+    group_.wait();
+    pending_ = 0;
+  }
+
+ private:
+  tbb::task_group group_;
+  int limit_, pending_ = 0;
 };
 
 std::map<std::string, TopicOutput> plan(const BagReader& bag, const ExtractOptions& options) {
@@ -57,23 +87,26 @@ std::string numbered(std::size_t index, std::int64_t stamp_ns, const char* exten
 }
 
 /// Writes one message's file and returns its manifest entry (null for a repeated camera_info).
-nlohmann::json writeMessage(const BagReader& bag, const BagMessage& m, TopicOutput& out) {
+nlohmann::json writeMessage(const BagReader& bag, const BagMessage& m, TopicOutput& out, BackgroundWrites& writes) {
   const std::size_t index = out.messages.size();
   nlohmann::json entry = {{"time_ns", m.time_ns}};
   switch (out.kind) {
     case MessageKind::Cloud: {
-      const DecodedCloud cloud = decodeCloud(bag, m);
-      entry["file"] = numbered(index, cloud.stamp_ns, ".pcd");
-      entry["stamp_ns"] = cloud.stamp_ns;
-      entry["points"] = cloud.cloud.size();
-      writePcd(out.directory / entry["file"].get<std::string>(), cloud.cloud);
+      const std::int64_t stamp_ns = headerStampNs(bag, m);
+      entry["file"] = numbered(index, stamp_ns, ".pcd");
+      entry["stamp_ns"] = stamp_ns;
+      CloudPcd pcd = cloudPcd(bag, m);
+      entry["points"] = pcd.points;
+      writes.run([path = out.directory / entry["file"].get<std::string>(), pcd = std::move(pcd)] { pcd.write(path); });
       break;
     }
     case MessageKind::Image: {
-      const DecodedImage image = decodeImage(bag, m);
+      DecodedImage image = decodeImage(bag, m);
       entry["file"] = numbered(index, image.stamp_ns, ".png");
       entry["stamp_ns"] = image.stamp_ns;
-      writeImage(out.directory / entry["file"].get<std::string>(), image.image);
+      writes.run([path = out.directory / entry["file"].get<std::string>(), image = std::move(image.image)] {
+        writeImage(path, image);
+      });
       break;
     }
     case MessageKind::CameraInfo: {
@@ -114,10 +147,11 @@ ExtractSummary extractBag(BagReader& bag, const ExtractOptions& options) {
     if (ec) throw InputError(out.directory.string(), "cannot create the directory: " + ec.message());
   }
   ExtractSummary summary;
+  BackgroundWrites writes;
   if (!outputs.empty())
     bag.read(filter, [&](const BagMessage& m) {
       TopicOutput& out = outputs.at(m.topic->name);
-      nlohmann::json entry = writeMessage(bag, m, out);
+      nlohmann::json entry = writeMessage(bag, m, out, writes);
       if (!entry.is_null()) {
         out.messages.push_back(std::move(entry));
         ++summary.messages;
@@ -125,6 +159,7 @@ ExtractSummary extractBag(BagReader& bag, const ExtractOptions& options) {
       }
       return true;
     });
+  writes.finish();
 
   nlohmann::json manifest = {{"bag", bag.source()}, {"format", bag.format()},
                              {"window", {{"start_s", options.window.start_s},
