@@ -37,9 +37,7 @@ void addPoseError(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& tr
 }
 
 void addCheckerboard(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
-                     const Eigen::Isometry3d& T, const EvaluateArgs& args, nlohmann::json& out) {
-  CheckerboardSpec spec = parseCheckerboardSpec(args.checkerboard);
-  if (!args.board_size.empty()) spec.board_size_m = parseBoardSize(args.board_size);
+                     const Eigen::Isometry3d& T, const CheckerboardSpec& spec, nlohmann::json& out) {
   const CheckerboardEvaluation e = evaluateCheckerboard(cloud, image, camera, T, spec);
   spdlog::info("checkerboard:      {} corners in the image; board in the cloud from {} points, {:.3f} x {:.3f} m, "
                "{:.1f} m away",
@@ -94,7 +92,18 @@ void run(const EvaluateArgs& args) {
     const ImageU8 image = readImage(args.image);
     const auto camera = readCamera(args.camera, ImageSize{image.width, image.height});
     checkImageMatchesCamera(args.image, {image.width, image.height}, *camera);
-    if (!args.checkerboard.empty()) addCheckerboard(cloud, image, *camera, T, args, out);
+    if (!args.checkerboard.empty()) {
+      CheckerboardSpec spec = parseCheckerboardSpec(args.checkerboard);
+      if (!args.board_size.empty()) spec.board_size_m = parseBoardSize(args.board_size);
+      // Under a wrong extrinsic the board may not be found at all: that is a finding about the extrinsic,
+      // reported beside the errors that could still be measured, not a reason to measure nothing.
+      try {
+        addCheckerboard(cloud, image, *camera, T, spec, out);
+      } catch (const InputError& e) {
+        spdlog::warn("checkerboard: NRE not measured: {}", e.what());
+        out["nre_error"] = e.what();
+      }
+    }
     const TargetlessScorer scorer(cloud, image, *camera);
     addTargetless(scorer, T, "", out);
     if (truth) {

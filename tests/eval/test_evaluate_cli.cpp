@@ -94,6 +94,20 @@ TEST(EvaluateCli, CheckerboardAndTargetlessOnASimulatedPair) {
   // The scores of the ground truth are reported beside those of the extrinsic under test.
   EXPECT_DOUBLE_EQ(rotated["ground_truth_scores"]["edge_alignment"].get<double>(),
                    truth["edge_alignment"].get<double>());
+
+  // Far off, the board is not where the extrinsic puts it: the pose errors are still measured and the NRE is
+  // reported as not measurable, with the reason.
+  Eigen::Isometry3d far = c.T_camera_lidar;
+  far.linear() = Eigen::AngleAxisd(90.0 * kDegToRad, Eigen::Vector3d::UnitY()).toRotationMatrix() * far.rotation();
+  writeExtrinsicJson(dir / "far.json", far);
+  const CliRun run = runCli("evaluate --extrinsic " + (dir / "far.json").string() + " --ground-truth " +
+                            (dir / "ground_truth.json").string() + pair + " --json " + (dir / "far_eval.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("NRE not measured"), std::string::npos) << run.output;
+  const auto far_eval = readJson(dir / "far_eval.json");
+  EXPECT_NEAR(far_eval["rotation_error_deg"].get<double>(), 90.0, 1e-6);
+  EXPECT_FALSE(far_eval.contains("nre_px"));
+  EXPECT_TRUE(far_eval.contains("nre_error"));
 }
 
 TEST(EvaluateCli, OneLineErrors) {
