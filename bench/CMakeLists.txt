@@ -1,7 +1,8 @@
 find_package(benchmark REQUIRED)
 # Runs the command line as a measured child process (accuracy and scaling tables).
-add_library(raves_bench_support STATIC support/child_process.cpp)
+add_library(raves_bench_support STATIC support/child_process.cpp support/random_mounting_case.cpp)
 target_include_directories(raves_bench_support PUBLIC support)
+target_link_libraries(raves_bench_support PUBLIC raves)
 target_compile_definitions(raves_bench_support PRIVATE RAVES_CLI_PATH="$<TARGET_FILE:raves-calib>")
 
 # Google Benchmark programs (bench_*.cpp) and programs that run the command line and print tables.

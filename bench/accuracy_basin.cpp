@@ -13,7 +13,7 @@
 #include "raves/calib/refine_edges.hpp"
 #include "raves/calib/rotation_search.hpp"
 #include "raves/calib/edge_pyramid.hpp"
-#include "raves/sim/simulation.hpp"
+#include "random_mounting_case.hpp"
 
 using namespace raves;
 
@@ -31,18 +31,11 @@ int main(int argc, char** argv) {
     if (has_value && !std::strcmp(argv[i], "--start-level")) refine.start_level = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--no-polish")) polish = false;
   }
-  const sim::SceneKind scenes[] = {sim::SceneKind::Outdoor, sim::SceneKind::Indoor, sim::SceneKind::SemiStructured};
   const double offsets[][2] = {{0, 0}, {0.5, 0.02}, {1, 0.05}, {2, 0.1}, {4, 0.2}, {8, 0.4}};
   std::printf("%-6s %-16s %8s %8s %9s %9s %6s\n", "seed", "scene", "start_deg", "start_cm", "rot_deg", "trans_cm",
               "edges");
   for (int seed = first; seed < first + count; ++seed) {
-    sim::SimulationOptions o;
-    o.seed = seed;
-    o.scene = scenes[seed % 3];
-    o.lidar = lidar;
-    o.random_extrinsic = true;
-    o.integration_s = lidar == sim::LidarKind::LivoxAvia ? 2.0 : 0.1;
-    const sim::SimulatedCase c = sim::simulate(o);
+    const sim::SimulatedCase c = bench::randomMountingCase(seed, lidar);
     const LidarEdges edges = extractLidarEdges(c.clouds.front());
     std::vector<EdgeGroup> groups;
     if (features != "intensity") groups.push_back({&edges.depth, FeatureKind::DepthEdge});
@@ -72,7 +65,7 @@ int main(int argc, char** argv) {
       }
       const OptimisationResult r =
           refineWithEdges(groups, {}, pyramid, start, refine);
-      std::printf("%-6d %-16s %8.1f %8.1f %9.3f %9.1f %6zu\n", seed, sim::sceneKindName(o.scene).c_str(), off[0],
+      std::printf("%-6d %-16s %8.1f %8.1f %9.3f %9.1f %6zu\n", seed, sim::sceneKindName(c.options.scene).c_str(), off[0],
                   100 * off[1],
                   rotationAngleDeg(r.T_camera_lidar.rotation() * c.T_camera_lidar.rotation().transpose()),
                   100 * (r.T_camera_lidar.translation() - c.T_camera_lidar.translation()).norm(), r.active);

@@ -11,7 +11,7 @@
 #include "raves/calib/lidar_edges.hpp"
 #include "raves/core/transform.hpp"
 #include "raves/features/image_edges.hpp"
-#include "raves/sim/simulation.hpp"
+#include "random_mounting_case.hpp"
 
 using namespace raves;
 
@@ -24,15 +24,8 @@ int main(int argc, char** argv) {
     if (i + 1 < argc && !std::strcmp(argv[i], "--lidar")) lidar = sim::parseLidarKind(argv[i + 1]);
     if (!std::strcmp(argv[i], "--guess")) guess = true;
   }
-  const sim::SceneKind scenes[] = {sim::SceneKind::Outdoor, sim::SceneKind::Indoor, sim::SceneKind::SemiStructured};
   for (int seed = first; seed < first + count; ++seed) {
-    sim::SimulationOptions o;
-    o.seed = seed;
-    o.scene = scenes[seed % 3];
-    o.lidar = lidar;
-    o.random_extrinsic = true;
-    o.integration_s = lidar == sim::LidarKind::LivoxAvia ? 2.0 : 0.1;
-    const sim::SimulatedCase c = sim::simulate(o);
+    const sim::SimulatedCase c = bench::randomMountingCase(seed, lidar);
     const Eigen::Isometry3d& truth = c.T_camera_lidar;
     const LidarEdges edges = extractLidarEdges(c.clouds.front());
     const EdgeCloud all = edges.all();
@@ -60,7 +53,7 @@ int main(int argc, char** argv) {
     truth_no_t.translation().setZero();
     const EdgeCloud sample = subsampled(all, 600);
     std::printf("seed %d %s: |t| %.2f m, %zu depth + %zu intensity edges; truth scores coarse %.4f (t=0: %.4f)\n",
-                seed, sim::sceneKindName(o.scene).c_str(), truth.translation().norm(), edges.depth.size(),
+                seed, sim::sceneKindName(c.options.scene).c_str(), truth.translation().norm(), edges.depth.size(),
                 edges.intensity.size(), scorers.coarse.score(sample, truth), scorers.coarse.score(sample, truth_no_t));
     const auto candidates = findFirstEstimates(all, vanishing, scorers, options);
     for (std::size_t i = 0; i < candidates.size(); ++i) {
