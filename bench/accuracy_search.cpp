@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
       g.translation() += Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized() * 0.5;
       options.initial = g;
     }
-    const SearchScorers scorers(image_edges, *c.camera, options);
+    const SearchScorers scorers(image_edges, *c.camera);
     const std::vector<LineDirection> vanishing = vanishingDirections(vanishingSegments(c.image), *c.camera);
     for (const auto& v : vanishing) {
       // How close the truth maps the nearest LiDAR edge direction onto this vanishing direction.

@@ -98,7 +98,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   FirstEstimateOptions search;
   search.initial = options.initial;
   search.initial_radius_deg = options.initial_radius_deg;
-  const SearchScorers scorers(image_edges, camera, search);
+  const SearchScorers scorers(image_edges, camera);
   const AlignmentScorer &middle = scorers.middle, &fine = scorers.fine;
   const std::vector<LineDirection> vanishing = vanishingDirections(vanishingSegments(image), camera);
   std::vector<RotationCandidate> candidates = findFirstEstimates(lidar_edges, vanishing, scorers, search);

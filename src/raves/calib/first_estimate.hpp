@@ -18,6 +18,7 @@ struct ImageEdges;
 struct FirstEstimateOptions {
   std::optional<Eigen::Isometry3d> initial;  ///< the rough guess, trusted within `initial_radius_deg`
   double initial_radius_deg = 25.0;
+  double initial_trust_m = 1.0;  ///< candidates whose camera centre is farther from the guess's are dropped
   /// Camera centres tried by the direction-aligned search: within this radius of the LiDAR origin (of the
   /// guess's centre when given, with `initial_centre_radius_m`), on a grid of this step.
   double centre_radius_m = 0.5;
@@ -25,10 +26,11 @@ struct FirstEstimateOptions {
   double centre_step_m = 0.25;
 };
 
-/// The alignment scorers the search and the verification share: coarse (the grid), middle, fine.
+/// The alignment scorers the search and the verification share: coarse (the grids, with no prior and around a
+/// guess), middle, fine.
 struct SearchScorers {
-  SearchScorers(const ImageEdges& image_edges, const CameraModel& camera, const FirstEstimateOptions& options);
-  AlignmentScorer coarse, middle, fine;
+  SearchScorers(const ImageEdges& image_edges, const CameraModel& camera);
+  AlignmentScorer coarse, coarse_near_guess, middle, fine;
 };
 
 /// Candidates, best first; the guess (when given) is among them. `image_directions` are the image's vanishing
