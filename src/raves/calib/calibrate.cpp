@@ -158,12 +158,15 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   result.T_camera_lidar = best.refined.T_camera_lidar;
   result.statistics["alignment_score"] = best.score;
   result.statistics["alignment_per_visible_point"] = best.score_per_visible;
+  // A distinct pose is another peak of the search: nearer ones are the same basin, less converged.
+  const double distinct_deg = RotationSearchOptions{}.min_peak_separation_deg;
   double runner_up = 0.0;
   for (std::size_t i = 1; i < verified.size(); ++i) {
     const double angle = rotationAngleDeg(verified[i].refined.T_camera_lidar.rotation() *
                                           best.refined.T_camera_lidar.rotation().transpose());
-    if (angle > 3.0) {
+    if (angle > distinct_deg) {
       runner_up = verified[i].score;
+      result.statistics["runner_up_angle_deg"] = angle;
       break;
     }
   }
