@@ -93,7 +93,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   if (image_edges.pixels.size() < 200) return failed(result, "the image has almost no edges");
   clock.lap("features");
 
-  // 3. First estimate: coarse-to-fine rotation search scored by edge alignment.
+  // 3. First estimate: candidate poses from searches scored by edge alignment.
   progress("search", 0.0);
   FirstEstimateOptions search;
   search.initial = options.initial;
@@ -128,9 +128,9 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
     const RotationCandidate located = searchCentre(search_sample, {&middle, &fine, &fine}, candidates[i], 0.5, 0.1);
     OptimisationResult r = refineWithEdges(fit_groups, {}, pyramid, located.T_camera_lidar, refine);
     // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win;
-    // judged (below) per visible point, which is comparable across scenes and mountings.
-    // Scored on the middle maps: LiDAR edges scatter by about half a degree (range noise, mixed points), so the
-    // finest blur would see noise, not alignment.
+    // judged (below) per visible point, which is comparable across scenes and mountings. Ranked on the finest
+    // maps: the middle maps' blur cannot tell decimetres of translation apart (measured: from the exact truth,
+    // a candidate 12 cm away won on them).
     const double s = fine.score(held_out_sample, r.T_camera_lidar);
     const double visible = middle.visibleFraction(held_out_sample, r.T_camera_lidar);
     spdlog::debug("candidate {}: search score {:.4f}, held-out score {:.4f}, {} features", i, candidates[i].score, s,
@@ -213,12 +213,13 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
                   disagreement_deg, 100 * disagreement_m);
     return failed(result, reason);
   }
-  if (slides.maxCoeff() > kMaxSlideM) {
+  int loosest_axis = 0;
+  if (slides.maxCoeff(&loosest_axis) > kMaxSlideM) {
     char reason[200];
     std::snprintf(reason, sizeof reason,
                   "the translation is not determined: the camera centre can move %.0f cm along its %c axis with "
                   "about the same alignment",
-                  100 * slides.maxCoeff(), "xyz"[int(std::max_element(slides.data(), slides.data() + 3) - slides.data())]);
+                  100 * slides[loosest_axis], "xyz"[loosest_axis]);
     return failed(result, reason);
   }
   if (runner_up > 0 && best.score < kMinMargin * runner_up)

@@ -1,9 +1,9 @@
 #pragma once
 // Step 2 of the pipeline: candidate first estimates, with no prior (all of SO(3)) or around a rough guess.
-// Two searches scored by edge alignment feed one list: a uniform rotation grid from the LiDAR origin, and the
-// rotations that align a dominant LiDAR line direction with an image vanishing direction, each tried from a
-// grid of camera centres (one free angle leaves the budget to search where the camera sits). The
-// verification ranks the candidates.
+// Two searches scored by edge alignment feed one list: a uniform rotation grid, and the rotations that align a
+// dominant LiDAR line direction with an image vanishing direction, each tried from a grid of camera centres
+// (one free angle leaves the budget to search where the camera sits). With a guess, both run with no prior and
+// again, finer, around the guess; only candidates the guess allows stay. The verification ranks them.
 #include <Eigen/Geometry>
 #include <optional>
 #include <vector>
