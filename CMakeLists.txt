@@ -54,7 +54,7 @@ raves_module(render DEPS raves_core PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
 raves_module(sim DEPS raves_core raves_io raves_render PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json TBB::tbb)
 raves_module(features DEPS raves_core raves_render PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb nanoflann::nanoflann)
 raves_module(matching DEPS raves_core raves_render PRIVATE_DEPS ${OpenCV_LIBS})
-raves_module(calib DEPS raves_core raves_render raves_features PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
+raves_module(calib DEPS raves_core raves_render raves_features raves_matching PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb)
 raves_module(eval DEPS raves_core raves_render raves_calib PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 raves_module(bag DEPS raves_core raves_io PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb yaml-cpp nlohmann_json::nlohmann_json SQLite::SQLite3 BZip2::BZip2 PkgConfig::LZ4
              PkgConfig::ZSTD)

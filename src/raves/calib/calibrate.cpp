@@ -11,6 +11,7 @@
 #include "raves/calib/lidar_edges.hpp"
 #include "raves/calib/refine_edges.hpp"
 #include "raves/calib/first_estimate.hpp"
+#include "raves/calib/matched_evidence.hpp"
 #include "raves/calib/translation_profile.hpp"
 #include "raves/calib/uncertainty.hpp"
 
@@ -103,7 +104,16 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   const std::vector<LineDirection> vanishing = vanishingDirections(vanishingSegments(image), camera);
   std::vector<RotationCandidate> candidates = findFirstEstimates(lidar_edges, vanishing, scorers, search);
   clock.lap("search");
-  if (candidates.empty()) return failed(result, "no rotation brings the LiDAR edges into the image");
+  progress("match", 0.0);
+  MatchedEvidence matched;
+  if (options.matcher) matched = matchedEvidence(cloud, image, camera, *options.matcher);
+  if (!matched.skipped_because.empty()) spdlog::debug("matching route skipped: {}", matched.skipped_because);
+  std::erase_if(matched.candidates, [&](const RotationCandidate& c) { return !allowedByGuess(c.T_camera_lidar, search); });
+  result.feature_counts["intensity_point_matches"] = int(matched.matches.size());
+  result.statistics["matched_candidates"] = double(matched.candidates.size());
+  clock.lap("match");
+  if (candidates.empty() && matched.candidates.empty())
+    return failed(result, "no rotation brings the LiDAR edges into the image");
 
   // 4. Verify: refine the best candidates in 6 DoF on one half of the edges and rank them by the alignment of
   // the other half. Refinement pulls any pose onto some edges; only a right pose also aligns edges it never saw.
@@ -114,7 +124,11 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
                                           {&fit_intensity, FeatureKind::IntensityLine}};
   const EdgeCloud held_out_sample = subsampled(LidarEdges{held_out_depth, held_out_intensity}.all(), 3000);
   const EdgeCloud search_sample = subsampled(lidar_edges, 1500);
-  const std::size_t verify_count = std::min<std::size_t>(candidates.size(), 6);
+  // The search's best six and the matching route's best two: the route finds rotations the search ranks low.
+  std::vector<RotationCandidate> to_verify(candidates.begin(), candidates.begin() + std::min<std::size_t>(candidates.size(), 6));
+  to_verify.insert(to_verify.end(), matched.candidates.begin(),
+                   matched.candidates.begin() + std::min<std::size_t>(matched.candidates.size(), 2));
+  const std::size_t verify_count = to_verify.size();
   EdgeRefinementOptions refine;
   refine.optimiser.distribution_weights = options.distribution_weights;
   struct Verified {
@@ -125,7 +139,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   std::vector<Verified> verified;
   for (std::size_t i = 0; i < verify_count; ++i) {
     progress("verify", double(i) / verify_count);
-    const RotationCandidate located = searchCentre(search_sample, {&middle, &fine, &fine}, candidates[i], 0.5, 0.1);
+    const RotationCandidate located = searchCentre(search_sample, {&middle, &fine, &fine}, to_verify[i], 0.5, 0.1);
     OptimisationResult r = refineWithEdges(fit_groups, {}, pyramid, located.T_camera_lidar, refine);
     // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win;
     // judged (below) per visible point, which is comparable across scenes and mountings. Ranked on the finest
@@ -133,7 +147,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
     // a candidate 12 cm away won on them).
     const double s = fine.score(held_out_sample, r.T_camera_lidar);
     const double visible = middle.visibleFraction(held_out_sample, r.T_camera_lidar);
-    spdlog::debug("candidate {}: search score {:.4f}, held-out score {:.4f}, {} features", i, candidates[i].score, s,
+    spdlog::debug("candidate {}: search score {:.4f}, held-out score {:.4f}, {} features", i, to_verify[i].score, s,
                   r.active);
     verified.push_back({std::move(r), s, visible > 0.02 ? s / visible : 0.0});
   }
@@ -146,10 +160,12 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   const std::vector<EdgeGroup> all_edges{{&edges_by_kind.depth, FeatureKind::DepthEdge},
                                          {&edges_by_kind.intensity, FeatureKind::IntensityLine}};
   const Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
-  best.refined = refineWithEdges(all_edges, {}, pyramid, verified_pose, refine);
+  // The matches the verified pose agrees with join as intensity point factors (the paper's third feature type).
+  const FactorSet points = agreeingPointFactors(matched.matches, camera, verified_pose, 4e-3 * camera.width());
+  best.refined = refineWithEdges(all_edges, points, pyramid, verified_pose, refine);
   const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
   const OptimisationResult check =
-      refineWithEdges(all_edges, {}, pyramid, perturbLeft(verified_pose, nudge), refine);
+      refineWithEdges(all_edges, points, pyramid, perturbLeft(verified_pose, nudge), refine);
   const double disagreement_deg =
       rotationAngleDeg(check.T_camera_lidar.rotation() * best.refined.T_camera_lidar.rotation().transpose());
   const double disagreement_m = (check.T_camera_lidar.translation() - best.refined.T_camera_lidar.translation()).norm();
@@ -188,7 +204,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   result.covariance = widen.asDiagonal() * best.refined.covariance * widen.asDiagonal();
   result.warnings = weakDirectionWarnings(*result.covariance);
   if (diagnostics) {
-    diagnostics->T_initial = candidates.front().T_camera_lidar;
+    diagnostics->T_initial = (candidates.empty() ? matched.candidates : candidates).front().T_camera_lidar;
     diagnostics->feature_pixels.clear();
     for (const auto& l : best.refined.linearizations) diagnostics->feature_pixels.push_back(l.pixel);
     diagnostics->feature_kinds = best.refined.kinds;
@@ -199,9 +215,10 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   // 6. Honesty: an alignment that is not clearly better than chance, or than another distinct pose, is a failure.
   // Over 26 simulated dense cases (seeds 6000-6005 with and without a guess, 7000-7017), right answers beat
   // the runner-up by 2.15-5.9 times and settled within 0.45 deg / 4 cm on restart; wrong ones mostly scored
-  // within 2 times of a distinct pose or moved on restart. Alignment per visible point was 0.046-0.12 for right
-  // answers, so that floor only rejects scenes with next to no alignment.
-  constexpr double kMinScore = 0.03, kMinMargin = 2.0, kMaxRestartDeg = 0.5, kMaxRestartM = 0.03;
+  // within 2 times of a distinct pose or moved on restart. Alignment per visible point was 0.044-0.12 for right
+  // answers; near misses (0.3-2 deg, 12-31 cm: a local optimum where rotation and translation errors cancel)
+  // settled at 0.035-0.040 on seeds 7200-7211 and 7300-7305, one of them passing every other check.
+  constexpr double kMinScore = 0.042, kMinMargin = 2.0, kMaxRestartDeg = 0.5, kMaxRestartM = 0.03;
   constexpr double kMaxSlideM = 0.1;  // success means within 10 cm
   if (best.score_per_visible < kMinScore)
     return failed(result, "no candidate aligns the LiDAR edges with the image edges (best alignment " +

@@ -3,6 +3,7 @@
 // multi-type feature refinement with distribution weights, uncertainty and an honest status.
 #include <Eigen/Geometry>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "raves/core/camera.hpp"
 #include "raves/core/image.hpp"
 #include "raves/core/point_cloud.hpp"
+#include "raves/matching/matcher.hpp"
 
 namespace raves {
 
@@ -22,6 +24,9 @@ struct CalibrationOptions {
   bool distribution_weights = true;  ///< off: the paper's ablation, every feature weighs the same
   double min_range_m = 0.5;
   double max_range_m = 120.0;
+  /// The matching route's matcher (its candidates join the search's, its agreeing matches become intensity
+  /// point factors); null leaves the matcher-free route alone.
+  std::shared_ptr<const Matcher> matcher = makeDefaultMatcher();
   /// Reports progress of the long stages: (stage name, fraction done in [0, 1]).
   std::function<void(const std::string&, double)> progress;
 };

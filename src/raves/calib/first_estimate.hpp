@@ -33,6 +33,9 @@ struct SearchScorers {
   AlignmentScorer coarse, coarse_near_guess, middle, fine;
 };
 
+/// Whether a candidate lies within what the guess is trusted to (always, with no guess).
+bool allowedByGuess(const Eigen::Isometry3d& T_camera_lidar, const FirstEstimateOptions& options);
+
 /// Candidates, best first; the guess (when given) is among them. `image_directions` are the image's vanishing
 /// directions (camera frame).
 std::vector<RotationCandidate> findFirstEstimates(const EdgeCloud& lidar_edges,

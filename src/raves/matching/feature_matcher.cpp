@@ -110,6 +110,8 @@ const char* featurePreprocessName(FeaturePreprocess preprocess) {
   return "?";
 }
 
+std::shared_ptr<const Matcher> makeDefaultMatcher() { return std::make_shared<FeatureMatcher>(); }
+
 std::string FeatureMatcher::name() const {
   return std::string(featureDetectorName(options_.detector)) + "-" + featurePreprocessName(options_.preprocess);
 }

@@ -2,6 +2,7 @@
 // The seam between the matching route and whatever finds 2D-2D matches between a LiDAR intensity rendering and a
 // camera image, so that hand-made detectors and learned matchers are interchangeable.
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,5 +27,8 @@ class Matcher {
   /// Empty or featureless images give no matches; images of another channel count throw std::invalid_argument.
   virtual std::vector<ImageMatch> match(const ImageU8& lidar, const ImageU8& camera) const = 0;
 };
+
+/// The matcher that needs no learned weights, chosen by measurement (see FeatureMatcherOptions).
+std::shared_ptr<const Matcher> makeDefaultMatcher();
 
 }  // namespace raves

@@ -1,0 +1,49 @@
+#include "raves/calib/matched_evidence.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+
+namespace raves {
+
+double angularDensity(const PointCloud& cloud) {
+  std::unordered_map<int, int> cells;
+  std::size_t counted = 0;
+  for (const auto& p : cloud.points) {
+    const double range = p.norm();
+    if (!(range > 0)) continue;
+    const int azimuth = int(std::floor(std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi));
+    const int elevation = int(std::floor(std::asin(p.z() / range) * 180.0 / std::numbers::pi));
+    ++cells[(elevation + 90) * 360 + azimuth + 180];
+    ++counted;
+  }
+  return cells.empty() ? 0.0 : double(counted) / double(cells.size());
+}
+
+MatchedEvidence matchedEvidence(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
+                                const Matcher& matcher, double min_density) {
+  MatchedEvidence evidence;
+  const double density = angularDensity(cloud);
+  if (density < min_density) {
+    evidence.skipped_because = "the cloud is too sparse for a photo-like intensity image (" +
+                               std::to_string(int(density)) + " points per square degree)";
+    return evidence;
+  }
+  MatchRouteResult route = runMatchRoute(cloud, image, camera, matcher);
+  for (const MatchedCandidate& c : route.candidates) evidence.candidates.push_back({c.T_camera_lidar, 0.0});
+  evidence.matches = std::move(route.matches);
+  return evidence;
+}
+
+FactorSet agreeingPointFactors(const std::vector<LiftedMatch>& matches, const CameraModel& camera,
+                               const Eigen::Isometry3d& T_camera_lidar, double max_px) {
+  FactorSet factors;
+  for (const LiftedMatch& m : matches) {
+    const auto pixel = camera.project(T_camera_lidar * m.p_lidar);
+    if (pixel && (*pixel - m.q_image).norm() <= max_px)
+      factors.points.push_back({m.p_lidar, m.q_image, FeatureKind::IntensityPoint});
+  }
+  return factors;
+}
+
+}  // namespace raves
