@@ -11,6 +11,7 @@
 #include "cloud_inputs.hpp"
 #include "commands.hpp"
 #include "dense_cloud.hpp"
+#include "matcher_choice.hpp"
 #include "progress.hpp"
 #include "raves/calib/calibrate.hpp"
 #include "raves/core/error.hpp"
@@ -32,6 +33,7 @@ namespace {
 struct CalibrateArgs {
   std::vector<std::string> clouds;
   std::string image, camera, out, initial, bin_fields;
+  std::string matcher = "akaze", xfeat_model;
   bool no_distribution_weights = false, local_map = false;
   int threads = 0, image_sweep = -1;
   double min_range = 0.5, max_range = 120.0;
@@ -52,6 +54,7 @@ void writeInputs(const std::filesystem::path& path, const CalibrateArgs& args) {
   nlohmann::json j{{"clouds", args.clouds}, {"image", args.image}, {"camera", args.camera}};
   if (!args.initial.empty()) j["initial"] = args.initial;
   j["distribution_weights"] = !args.no_distribution_weights;
+  j["matcher"] = args.matcher;
   j["min_range_m"] = args.min_range;
   j["max_range_m"] = args.max_range;
   std::ofstream out(path);
@@ -61,6 +64,7 @@ void writeInputs(const std::filesystem::path& path, const CalibrateArgs& args) {
 void run(const CalibrateArgs& args) {
   std::optional<tbb::global_control> threads;
   if (args.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, args.threads);
+  const std::shared_ptr<const Matcher> matcher = matcherByName(args.matcher, args.xfeat_model);
 
   CalibrationInputs inputs;
   if (!args.bag.bag.empty()) {
@@ -85,6 +89,7 @@ void run(const CalibrateArgs& args) {
   options.distribution_weights = !args.no_distribution_weights;
   options.min_range_m = args.min_range;
   options.max_range_m = args.max_range;
+  options.matcher = matcher;
   if (!args.initial.empty()) options.initial = readExtrinsic(args.initial);
   Progress progress;
   options.progress = [&](const std::string& stage, double fraction) { progress.update(stage, fraction); };
@@ -149,6 +154,12 @@ void addCalibrateCommand(CLI::App& app) {
                   "Optional rough guess of T_camera_lidar (any extrinsic file); trusted only to about 20 degrees");
   cmd->add_flag("--no-distribution-weights", args->no_distribution_weights,
                 "Weigh every feature equally (turns off the feature-distribution weighting; for ablation)");
+  cmd->add_option("--matcher", args->matcher,
+                  std::string("Feature matcher of the matching route, whose candidates join the search's on dense "
+                              "clouds: ") + kMatcherNames)
+      ->capture_default_str();
+  cmd->add_option("--xfeat-model", args->xfeat_model, "XFeat network (.onnx) for --matcher xfeat")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--bin-fields", args->bin_fields,
                   "Field layout of raw float32 .bin clouds, e.g. x,y,z,intensity,ring ('_' skips a float); default "

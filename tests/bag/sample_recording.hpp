@@ -3,10 +3,7 @@
 // a helper that runs the command line.
 #include <opencv2/imgcodecs.hpp>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
-#include <sys/wait.h>
 
 #include "bag_writers.hpp"
 #include "test_support.hpp"
@@ -107,21 +104,5 @@ inline std::filesystem::path writeSample(Format format, const std::filesystem::p
   }
   return {};
 }
-
-struct CliRun {
-  int exit_code;
-  std::string output;  ///< stdout and stderr
-};
-inline CliRun runCli(const std::string& args) {
-  const std::string command = "\"" + cliPath().string() + "\" " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 }  // namespace raves::test

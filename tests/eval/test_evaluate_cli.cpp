@@ -2,10 +2,7 @@
 // the checkerboard NRE and the targetless scores on a simulated pair; --quiet and --verbose work after any
 // subcommand.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -16,21 +13,6 @@
 
 namespace raves {
 namespace {
-
-struct CliRun {
-  int exit_code;
-  std::string output;  ///< stdout and stderr
-};
-
-CliRun runCli(const std::string& args) {
-  const std::string command = "\"" + test::cliPath().string() + "\" " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 nlohmann::json readJson(const std::filesystem::path& path) { return nlohmann::json::parse(std::ifstream(path)); }
 
@@ -44,7 +26,7 @@ TEST(EvaluateCli, HandComputedPoseErrors) {
   estimate.translation() += Eigen::Vector3d(0.03, -0.04, 0.0);
   writeExtrinsicJson(dir / "gt.json", truth);
   writeExtrinsicJson(dir / "est.json", estimate);
-  const CliRun run = runCli("evaluate --extrinsic " + (dir / "est.json").string() + " --ground-truth " +
+  const test::CliRun run = test::runCli("evaluate --extrinsic " + (dir / "est.json").string() + " --ground-truth " +
                             (dir / "gt.json").string() + " --json " + (dir / "e.json").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("rotation error:    2.0000 deg (roll 0.0000, pitch 2.0000, yaw "), std::string::npos)
@@ -77,7 +59,7 @@ TEST(EvaluateCli, CheckerboardAndTargetlessOnASimulatedPair) {
   const std::string pair = " --cloud " + (dir / "cloud.pcd").string() + " --image " + (dir / "image.png").string() +
                            " --camera " + (dir / "camera.yaml").string() + " --checkerboard " + board;
   for (const char* name : {"ground_truth", "off"}) {
-    const CliRun run = runCli("evaluate --extrinsic " + (dir / (std::string(name) + ".json")).string() +
+    const test::CliRun run = test::runCli("evaluate --extrinsic " + (dir / (std::string(name) + ".json")).string() +
                               " --ground-truth " + (dir / "ground_truth.json").string() + pair + " --json " +
                               (dir / (std::string(name) + "_eval.json")).string());
     ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -100,7 +82,7 @@ TEST(EvaluateCli, CheckerboardAndTargetlessOnASimulatedPair) {
   Eigen::Isometry3d far = c.T_camera_lidar;
   far.linear() = Eigen::AngleAxisd(90.0 * kDegToRad, Eigen::Vector3d::UnitY()).toRotationMatrix() * far.rotation();
   writeExtrinsicJson(dir / "far.json", far);
-  const CliRun run = runCli("evaluate --extrinsic " + (dir / "far.json").string() + " --ground-truth " +
+  const test::CliRun run = test::runCli("evaluate --extrinsic " + (dir / "far.json").string() + " --ground-truth " +
                             (dir / "ground_truth.json").string() + pair + " --json " + (dir / "far_eval.json").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("NRE not measured"), std::string::npos) << run.output;
@@ -113,10 +95,10 @@ TEST(EvaluateCli, CheckerboardAndTargetlessOnASimulatedPair) {
 TEST(EvaluateCli, OneLineErrors) {
   const auto dir = test::scratchDir();
   writeExtrinsicJson(dir / "e.json", Eigen::Isometry3d::Identity());
-  CliRun run = runCli("evaluate --extrinsic " + (dir / "e.json").string());
+  test::CliRun run = test::runCli("evaluate --extrinsic " + (dir / "e.json").string());
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.output.find("nothing to measure it against"), std::string::npos) << run.output;
-  run = runCli("evaluate --extrinsic " + (dir / "e.json").string() + " --ground-truth " + (dir / "e.json").string() +
+  run = test::runCli("evaluate --extrinsic " + (dir / "e.json").string() + " --ground-truth " + (dir / "e.json").string() +
                " --checkerboard 8x6");
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.output.find("--checkerboard: needs --cloud"), std::string::npos) << run.output;
@@ -127,18 +109,18 @@ TEST(Cli, QuietAndVerboseAfterAnySubcommand) {
   writeExtrinsicJson(dir / "e.json", Eigen::Isometry3d::Identity());
   const std::string e = (dir / "e.json").string();
   const std::string evaluate = "evaluate --extrinsic " + e + " --ground-truth " + e;
-  const CliRun normal = runCli(evaluate);
+  const test::CliRun normal = test::runCli(evaluate);
   EXPECT_NE(normal.output.find("rotation error"), std::string::npos) << normal.output;
-  EXPECT_EQ(runCli(evaluate + " --quiet").output, "");
-  EXPECT_EQ(runCli("-q " + evaluate).output, "");
-  const CliRun verbose = runCli(evaluate + " --verbose");
+  EXPECT_EQ(test::runCli(evaluate + " --quiet").output, "");
+  EXPECT_EQ(test::runCli("-q " + evaluate).output, "");
+  const test::CliRun verbose = test::runCli(evaluate + " --verbose");
   EXPECT_EQ(verbose.exit_code, 0) << verbose.output;
   EXPECT_GT(verbose.output.size(), normal.output.size()) << verbose.output;
   // info's listing is its result, so it prints under --quiet too; the flags are accepted after it.
-  EXPECT_EQ(runCli("info " + e + " --quiet").exit_code, 0);
-  EXPECT_EQ(runCli("info " + e + " --verbose").exit_code, 0);
+  EXPECT_EQ(test::runCli("info " + e + " --quiet").exit_code, 0);
+  EXPECT_EQ(test::runCli("info " + e + " --verbose").exit_code, 0);
   // Errors still print under --quiet.
-  const CliRun error = runCli("evaluate --quiet --extrinsic " + (dir / "missing.json").string() + " --ground-truth " + e);
+  const test::CliRun error = test::runCli("evaluate --quiet --extrinsic " + (dir / "missing.json").string() + " --ground-truth " + e);
   EXPECT_NE(error.exit_code, 0);
   EXPECT_NE(error.output.find("missing.json"), std::string::npos) << error.output;
 }

@@ -49,7 +49,9 @@ void expectTruthPreferred(const PointCloud& cloud, const ImageU8& image, const C
               << "\n";
   }
   EXPECT_EQ(edge_wins, n) << name;
-  if (expect_mi) EXPECT_EQ(mi_wins, n) << name;
+  if (expect_mi) {
+    EXPECT_EQ(mi_wins, n) << name;
+  }
 }
 
 TEST(TargetlessScore, SimulatedPairsPreferTheGroundTruth) {

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
 #include <cstdlib>
 
 namespace raves::test {
@@ -27,6 +31,17 @@ std::filesystem::path scratchDir() {
 std::filesystem::path cliPath() {
   const char* env = std::getenv("RAVES_CLI");
   return env ? env : RAVES_CLI_PATH;
+}
+
+CliRun runCli(const std::string& args) {
+  std::string command = "\"";  // appended piecewise: GCC 12 warns falsely about a chained concatenation here
+  command.append(cliPath().string()).append("\" ").append(args).append(" 2>&1");
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buffer;
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
 }  // namespace raves::test

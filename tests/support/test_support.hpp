@@ -15,6 +15,16 @@ std::filesystem::path scratchDir();
 /// The built raves-calib executable (for end-to-end tests of the command line).
 std::filesystem::path cliPath();
 
+struct CliRun {
+  int exit_code;
+  std::string output;  ///< stdout and stderr
+};
+
+/// Runs raves-calib with `args` (a shell command line) and collects what it prints.
+CliRun runCli(const std::string& args);
+
+inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
 }  // namespace raves::test
 
 /// Skips the current test when ../shared/data is absent; otherwise binds `dir` to it.
