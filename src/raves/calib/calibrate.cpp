@@ -139,7 +139,9 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   std::vector<Verified> verified;
   for (std::size_t i = 0; i < verify_count; ++i) {
     progress("verify", double(i) / verify_count);
-    const RotationCandidate located = searchCentre(search_sample, {&middle, &fine, &fine}, to_verify[i], 0.5, 0.1);
+    // Two more starts than the candidate itself (measured on 18 dense cases: 9 right instead of 7).
+    const RotationCandidate located =
+        searchCentreAndRotation(search_sample, scorers.coarse, {&middle, &fine, &fine}, to_verify[i], 0.5, 0.25, 2);
     OptimisationResult r = refineWithEdges(fit_groups, {}, pyramid, located.T_camera_lidar, refine);
     // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win;
     // judged (below) per visible point, which is comparable across scenes and mountings. Ranked on the finest

@@ -180,5 +180,30 @@ std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std
   return peaks;
 }
 
-}  // namespace raves
+RotationCandidate searchCentreAndRotation(const EdgeCloud& edges, const AlignmentScorer& coarse,
+                                          const std::vector<const AlignmentScorer*>& scorers, RotationCandidate start,
+                                          double radius_m, double step_m, int keep) {
+  const Eigen::Matrix3d R = start.T_camera_lidar.rotation();
+  const std::vector<Eigen::Vector3d> centres = centreGrid(start.T_camera_lidar.inverse().translation(), radius_m, step_m);
+  std::vector<RotationCandidate> polished(centres.size());
+  tbb::parallel_for(std::size_t(0), centres.size(), [&](std::size_t i) {
+    RotationCandidate c;
+    c.T_camera_lidar.linear() = R;
+    c.T_camera_lidar.translation() = -(R * centres[i]);
+    polished[i] = polishCandidate(edges, coarse, c, 2.0, 0.5);
+  });
+  std::sort(polished.begin(), polished.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
+  RotationCandidate best = searchCentre(edges, scorers, start, radius_m, step_m / 2.5);
+  std::vector<Eigen::Vector3d> tried;
+  for (const RotationCandidate& p : polished) {
+    if (int(tried.size()) >= keep) break;
+    const Eigen::Vector3d c = p.T_camera_lidar.inverse().translation();
+    if (std::any_of(tried.begin(), tried.end(), [&](const auto& t) { return (t - c).norm() < 1.5 * step_m; })) continue;
+    tried.push_back(c);
+    const RotationCandidate located = searchCentre(edges, scorers, p, step_m, step_m / 5);
+    if (located.score > best.score) best = located;
+  }
+  return best;
+}
 
+}  // namespace raves

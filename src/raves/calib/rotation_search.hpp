@@ -64,4 +64,12 @@ RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer&
 RotationCandidate searchCentre(const EdgeCloud& edges, const std::vector<const AlignmentScorer*>& scorers,
                                RotationCandidate start, double radius_m, double step_m);
 
+/// searchCentre from several starts: the given one, and the `keep` best distinct centres of a `step_m` grid within
+/// `radius_m` of it, each with its rotation first polished on `coarse`. Rotation and centre errors trade off
+/// (near structure moves as much under a degree of rotation as under decimetres of translation), so a centre
+/// searched with a rotation degrees off settles where the two errors cancel (measured on simulated rooms).
+RotationCandidate searchCentreAndRotation(const EdgeCloud& edges, const AlignmentScorer& coarse,
+                                          const std::vector<const AlignmentScorer*>& scorers, RotationCandidate start,
+                                          double radius_m, double step_m, int keep);
+
 }  // namespace raves
