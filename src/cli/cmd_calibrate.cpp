@@ -30,7 +30,7 @@ namespace raves::cli {
 namespace {
 
 struct CalibrateArgs {
-  std::vector<std::string> clouds;
+  std::vector<std::string> clouds, pairs;
   std::string image, camera, out, initial, bin_fields;
   bool no_distribution_weights = false, local_map = false;
   int threads = 0, image_sweep = -1;
@@ -39,17 +39,41 @@ struct CalibrateArgs {
 };
 
 // Several clouds: the scans of a static rig (accumulated) or, with --local-map, the sweeps of a moving one.
-PointCloud loadEvidence(const CalibrateArgs& args, const CloudReadOptions& read) {
-  const std::vector<PointCloud> clouds = readClouds(expandCloudArguments(args.clouds), read);
+PointCloud loadEvidence(const std::vector<std::string>& cloud_arguments, const CalibrateArgs& args,
+                        const CloudReadOptions& read) {
+  const std::vector<PointCloud> clouds = readClouds(expandCloudArguments(cloud_arguments), read);
   if (!args.local_map) return accumulateScans(clouds);
   mapping::LocalMapOptions options;
   if (args.image_sweep >= 0) options.reference_sweep = args.image_sweep;
   return buildMap(clouds, options).cloud;
 }
 
+// One view of the rig: the cloud and the image taken with it.
+struct View {
+  PointCloud cloud;
+  ImageU8 image;
+};
+
+// A --pair argument, CLOUD,IMAGE: split at the last comma (the cloud may be a glob or directory).
+std::pair<std::string, std::string> splitPair(const std::string& argument) {
+  const std::size_t comma = argument.rfind(',');
+  if (comma == std::string::npos || comma == 0 || comma + 1 == argument.size())
+    throw InputError(argument, "a --pair is CLOUD,IMAGE (a point cloud and the image taken with it)");
+  return {argument.substr(0, comma), argument.substr(comma + 1)};
+}
+
+// The image, and the camera read for the first image's size; every image must match the camera.
+ImageU8 loadImage(const std::string& path, const CalibrateArgs& args, std::unique_ptr<CameraModel>& camera) {
+  ImageU8 image = readImage(path);
+  if (!camera) camera = readCamera(args.camera, ImageSize{image.width, image.height});
+  checkImageMatchesCamera(path, {image.width, image.height}, *camera);
+  return image;
+}
+
 // What the calibration was run on, for the report.
 void writeInputs(const std::filesystem::path& path, const CalibrateArgs& args) {
   nlohmann::json j{{"clouds", args.clouds}, {"image", args.image}, {"camera", args.camera}};
+  if (!args.pairs.empty()) j["pairs"] = args.pairs;
   if (!args.initial.empty()) j["initial"] = args.initial;
   j["distribution_weights"] = !args.no_distribution_weights;
   j["min_range_m"] = args.min_range;
@@ -58,28 +82,51 @@ void writeInputs(const std::filesystem::path& path, const CalibrateArgs& args) {
   if (!(out << j.dump(2) << "\n")) throw InputError(path.string(), "cannot write");
 }
 
+// Overlays, heat map and coloured cloud of view `index`: the first under the plain names, the others with
+// "_pair<N>" (N counting from 1) before the extension.
+void writeViewOutputs(const std::filesystem::path& out, std::size_t index, const View& view, const CameraModel& camera,
+                      const CalibrationResult& result, const CalibrationDiagnostics& diagnostics) {
+  const std::string suffix = index == 0 ? "" : "_pair" + std::to_string(index + 1);
+  writeImage(out / ("overlay_initial" + suffix + ".png"), drawOverlay(view.image, view.cloud, camera, diagnostics.T_initial));
+  writeImage(out / ("overlay_refined" + suffix + ".png"), drawOverlay(view.image, view.cloud, camera, result.T_camera_lidar));
+  std::vector<Eigen::Vector2d> pixels;
+  std::vector<double> totals;
+  for (std::size_t i = 0; i < diagnostics.contributions.size(); ++i)
+    if (diagnostics.feature_pairs[i] == int(index)) {
+      pixels.push_back(diagnostics.feature_pixels[i]);
+      totals.push_back(diagnostics.contributions[i].sum());
+    }
+  writeImage(out / ("contribution_heatmap" + suffix + ".png"), contributionHeatMap(view.image, pixels, totals));
+  const auto colours = colourisePoints(view.cloud, view.image, camera, result.T_camera_lidar);
+  writePly(out / ("colourised" + suffix + ".ply"), view.cloud, &colours.rgb);
+}
+
 void run(const CalibrateArgs& args) {
   std::optional<tbb::global_control> threads;
   if (args.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, args.threads);
 
-  CalibrationInputs inputs;
+  std::vector<View> views;
+  std::unique_ptr<CameraModel> camera;
   if (!args.bag.bag.empty()) {
     BagInputOptions bag = args.bag;
     bag.camera_file = args.camera;
-    inputs = loadBagInputs(bag);
+    CalibrationInputs inputs = loadBagInputs(bag);
+    views.push_back({std::move(inputs.cloud), std::move(inputs.image)});
+    camera = std::move(inputs.camera);
   } else {
-    if (args.clouds.empty() || args.image.empty() || args.camera.empty())
-      throw InputError("calibrate", "give --cloud, --image and --camera, or --bag");
+    if ((args.pairs.empty() && (args.clouds.empty() || args.image.empty())) || args.camera.empty())
+      throw InputError("calibrate", "give --cloud, --image and --camera, or --bag, or --pair and --camera");
     CloudReadOptions read;
     if (!args.bin_fields.empty()) read.bin_fields = parseBinFields(args.bin_fields);
-    inputs.cloud = loadEvidence(args, read);
-    inputs.image = readImage(args.image);
-    inputs.camera = readCamera(args.camera, ImageSize{inputs.image.width, inputs.image.height});
-    checkImageMatchesCamera(args.image, {inputs.image.width, inputs.image.height}, *inputs.camera);
+    if (args.pairs.empty()) {
+      views.push_back({loadEvidence(args.clouds, args, read), loadImage(args.image, args, camera)});
+    } else {
+      for (const std::string& pair : args.pairs) {
+        const auto [cloud, image] = splitPair(pair);
+        views.push_back({loadEvidence({cloud}, args, read), loadImage(image, args, camera)});
+      }
+    }
   }
-  const PointCloud& cloud = inputs.cloud;
-  const ImageU8& image = inputs.image;
-  const CameraModel* camera = inputs.camera.get();
 
   CalibrationOptions options;
   options.distribution_weights = !args.no_distribution_weights;
@@ -89,8 +136,10 @@ void run(const CalibrateArgs& args) {
   Progress progress;
   options.progress = [&](const std::string& stage, double fraction) { progress.update(stage, fraction); };
 
+  std::vector<CalibrationPair> pairs;
+  for (const View& view : views) pairs.push_back({&view.cloud, &view.image});
   CalibrationDiagnostics diagnostics;
-  const CalibrationResult result = calibrate(cloud, image, *camera, options, &diagnostics);
+  const CalibrationResult result = calibrate(pairs, *camera, options, &diagnostics);
   progress.finish();
 
   const std::filesystem::path out = args.out;
@@ -98,13 +147,7 @@ void run(const CalibrateArgs& args) {
   writeCalibrationJson(out / "calibration.json", result);
   writeCalibrationYaml(out / "calibration.yaml", result);
   writeInputs(out / kInputsFileName, args);
-  writeImage(out / "overlay_initial.png", drawOverlay(image, cloud, *camera, diagnostics.T_initial));
-  writeImage(out / "overlay_refined.png", drawOverlay(image, cloud, *camera, result.T_camera_lidar));
-  std::vector<double> totals;
-  for (const auto& c : diagnostics.contributions) totals.push_back(c.sum());
-  writeImage(out / "contribution_heatmap.png", contributionHeatMap(image, diagnostics.feature_pixels, totals));
-  const auto colours = colourisePoints(cloud, image, *camera, result.T_camera_lidar);
-  writePly(out / "colourised.ply", cloud, &colours.rgb);
+  for (std::size_t i = 0; i < views.size(); ++i) writeViewOutputs(out, i, views[i], *camera, result, diagnostics);
 
   spdlog::info("{}", calibrationSummary(result));
   spdlog::info("results written to {}", out.string());
@@ -121,20 +164,26 @@ void addCalibrateCommand(CLI::App& app) {
                   "Point cloud file (.pcd, .ply, KITTI .bin), directory or glob; repeat for several scans of a static "
                   "rig, which are merged without what moved between them");
   auto* local_map = cmd->add_flag("--local-map", args->local_map,
-                                  "The clouds are consecutive sweeps of a moving rig: deskew, register and merge them "
-                                  "into a local map first");
+                                  "The clouds (of each --pair) are consecutive sweeps of a moving rig: deskew, register "
+                                  "and merge them into a local map first");
   cmd->add_option("--image-sweep", args->image_sweep,
                   "With --local-map: the sweep taken with the image, counting from 0 (default: count / 2)")
       ->check(CLI::NonNegativeNumber)
       ->needs(local_map);
   cmd->add_option("--image", args->image, "Camera image (any format OpenCV reads)")->check(CLI::ExistingFile);
+  auto* pair = cmd->add_option(
+      "--pair", args->pairs,
+      "CLOUD,IMAGE: one view of the rig (CLOUD as for --cloud); repeat for several views of one rig (other scenes "
+      "or frames of a drive, one camera and one extrinsic), calibrated together instead of --cloud and --image. "
+      "The first pair's overlays, heat map and coloured cloud have the usual names, pair N's end in _pairN");
+  pair->excludes(cmd->get_option("--cloud"))->excludes(cmd->get_option("--image"));
   cmd->add_option("--camera", args->camera,
                   "Camera intrinsics: ROS camera_info YAML, OpenCV YAML, JSON or KITTI calibration text (with --bag: "
                   "instead of a camera_info topic)");
   auto* bag = cmd->add_option("--bag", args->bag.bag,
                               "Recording (ROS 1 .bag, ROS 2 bag directory or .db3, .mcap) to take the cloud, image and "
                               "camera_info from, instead of --cloud and --image");
-  bag->excludes(cmd->get_option("--cloud"))->excludes(cmd->get_option("--image"));
+  bag->excludes(cmd->get_option("--cloud"))->excludes(cmd->get_option("--image"))->excludes(pair);
   cmd->add_option("--lidar-topic", args->bag.lidar_topic, "With --bag: point cloud topic (default: the only one)")->needs(bag);
   cmd->add_option("--image-topic", args->bag.image_topic, "With --bag: image topic (default: the only one)")->needs(bag);
   cmd->add_option("--camera-info-topic", args->bag.camera_info_topic,

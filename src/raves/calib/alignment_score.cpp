@@ -127,4 +127,30 @@ double AlignmentScorer::visibleFraction(const EdgeCloud& edges, const Eigen::Iso
   return double(visible) / double(edges.size());
 }
 
+namespace {
+
+template <class Measure>
+double pointWeighted(const std::vector<ScoredEdges>& pairs, Measure measure) {
+  std::size_t total = 0;
+  for (const auto& p : pairs) total += p.edges->size();
+  double sum = 0.0;
+  if (total == 0) return sum;
+  for (const auto& p : pairs) sum += double(p.edges->size()) / double(total) * measure(p);
+  return sum;
+}
+
+}  // namespace
+
+double combinedScore(const std::vector<ScoredEdges>& pairs, const Eigen::Isometry3d& T) {
+  return pointWeighted(pairs, [&](const ScoredEdges& p) { return p.scorer->score(*p.edges, T); });
+}
+
+double combinedVisibleFraction(const std::vector<ScoredEdges>& pairs, const Eigen::Isometry3d& T) {
+  return pointWeighted(pairs, [&](const ScoredEdges& p) { return p.scorer->visibleFraction(*p.edges, T); });
+}
+
+double combinedPeakContrast(const std::vector<ScoredEdges>& pairs, const Eigen::Isometry3d& T) {
+  return pointWeighted(pairs, [&](const ScoredEdges& p) { return p.scorer->peakContrast(*p.edges, T); });
+}
+
 }  // namespace raves

@@ -47,4 +47,17 @@ class AlignmentScorer {
   ImageF any_;                    // for points without a direction
 };
 
+/// One (cloud, image) pair's share of a score over several pairs of one rig: its edge points and the scorer of
+/// its image.
+struct ScoredEdges {
+  const EdgeCloud* edges;
+  const AlignmentScorer* scorer;
+};
+
+/// The scorer's measures over the points of all pairs together: each pair's weighed by its share of the points
+/// (one pair: exactly its own).
+double combinedScore(const std::vector<ScoredEdges>& pairs, const Eigen::Isometry3d& T_camera_lidar);
+double combinedVisibleFraction(const std::vector<ScoredEdges>& pairs, const Eigen::Isometry3d& T_camera_lidar);
+double combinedPeakContrast(const std::vector<ScoredEdges>& pairs, const Eigen::Isometry3d& T_camera_lidar);
+
 }  // namespace raves

@@ -6,11 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
-#include "raves/calib/edge_pyramid.hpp"
-#include "raves/calib/lidar_edges.hpp"
-#include "raves/calib/refine_edges.hpp"
-#include "raves/calib/first_estimate.hpp"
+#include "raves/calib/pair_evidence.hpp"
 #include "raves/calib/translation_profile.hpp"
 #include "raves/calib/uncertainty.hpp"
 
@@ -38,83 +36,90 @@ CalibrationResult failed(CalibrationResult result, std::string reason) {
   return result;
 }
 
-PointCloud rangeFiltered(const PointCloud& cloud, double min_range, double max_range) {
-  std::vector<std::size_t> keep;
-  keep.reserve(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const float r = cloud.points[i].norm();
-    if (std::isfinite(r) && r >= min_range && r <= max_range) keep.push_back(i);
+// Each pair's candidates in turn, best first: every pair's best, then every pair's second, ...
+std::vector<RotationCandidate> interleaved(const std::vector<std::vector<RotationCandidate>>& per_pair) {
+  std::vector<RotationCandidate> all;
+  for (std::size_t rank = 0;; ++rank) {
+    const std::size_t before = all.size();
+    for (const auto& candidates : per_pair)
+      if (rank < candidates.size()) all.push_back(candidates[rank]);
+    if (all.size() == before) return all;
   }
-  return cloud.select(keep);
-}
-
-// Two halves of the edges on different structures: 1 m cells in a 3D checkerboard pattern.
-std::pair<EdgeCloud, EdgeCloud> splitByStructure(const EdgeCloud& edges) {
-  std::pair<EdgeCloud, EdgeCloud> halves;
-  for (std::size_t i = 0; i < edges.size(); ++i) {
-    const Eigen::Vector3i cell = edges.points[i].array().floor().cast<int>();
-    EdgeCloud& half = (cell.sum() & 1) ? halves.second : halves.first;
-    half.points.push_back(edges.points[i]);
-    half.directions.push_back(edges.directions[i]);
-  }
-  return halves;
 }
 
 }  // namespace
 
-CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image, const CameraModel& camera,
+CalibrationResult calibrate(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
+                            const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
+  return calibrate({CalibrationPair{&cloud, &image}}, camera, options, diagnostics);
+}
+
+CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const CameraModel& camera,
                             const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
   CalibrationResult result;
   StageClock clock(result);
   auto progress = [&](const std::string& stage, double fraction) {
     if (options.progress) options.progress(stage, fraction);
   };
+  if (pairs.empty()) return failed(result, "no (cloud, image) pair to calibrate on");
+  // Failures name the pair when there are several.
+  auto pairLabel = [&](std::size_t i) { return pairs.size() > 1 ? "pair " + std::to_string(i + 1) + ": " : ""; };
+  result.statistics["pair_count"] = double(pairs.size());
 
   // 1. Pre-processing.
   progress("preprocess", 0.0);
-  PointCloud cloud = input_cloud;
-  removeNonFinite(cloud);
-  cloud = rangeFiltered(cloud, options.min_range_m, options.max_range_m);
-  if (cloud.size() < 500) return failed(result, "too few valid points in the cloud (" + std::to_string(cloud.size()) + ")");
+  std::vector<PointCloud> clouds;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    clouds.push_back(rangeFiltered(*pairs[i].cloud, options.min_range_m, options.max_range_m));
+    if (clouds.back().size() < 500)
+      return failed(result, pairLabel(i) + "too few valid points in the cloud (" +
+                                std::to_string(clouds.back().size()) + ")");
+  }
   clock.lap("preprocess");
 
-  // 2. Features: LiDAR edges and image edges.
+  // 2. Features: LiDAR edges and image edges, and what the search and verification score them with.
   progress("features", 0.0);
-  const LidarEdges edges_by_kind = extractLidarEdges(cloud);
-  const EdgeCloud lidar_edges = edges_by_kind.all();
-  result.feature_counts["lidar_depth_edge_points"] = int(edges_by_kind.depth.size());
-  result.feature_counts["lidar_intensity_edge_points"] = int(edges_by_kind.intensity.size());
-  if (lidar_edges.size() < 50)
-    return failed(result, "the cloud has almost no depth edges (" + std::to_string(lidar_edges.size()) +
-                              "): the scene gives nothing to align");
-  const EdgePyramid pyramid(image, camera);
-  const ImageEdges& image_edges = pyramid.finest().edges;
-  result.feature_counts["image_edge_pixels"] = int(image_edges.pixels.size());
-  if (image_edges.pixels.size() < 200) return failed(result, "the image has almost no edges");
+  std::vector<std::unique_ptr<PairEvidence>> evidence;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const PairEvidence& e = *evidence.emplace_back(std::make_unique<PairEvidence>(std::move(clouds[i]), *pairs[i].image, camera));
+    result.feature_counts["lidar_depth_edge_points"] += int(e.edges_by_kind.depth.size());
+    result.feature_counts["lidar_intensity_edge_points"] += int(e.edges_by_kind.intensity.size());
+    result.feature_counts["image_edge_pixels"] += int(e.pyramid.finest().edges.pixels.size());
+    if (e.lidar_edges.size() < 50)
+      return failed(result, pairLabel(i) + "the cloud has almost no depth edges (" +
+                                std::to_string(e.lidar_edges.size()) + "): the scene gives nothing to align");
+    if (e.pyramid.finest().edges.pixels.size() < 200) return failed(result, pairLabel(i) + "the image has almost no edges");
+  }
   clock.lap("features");
 
-  // 3. First estimate: candidate poses from searches scored by edge alignment.
+  // 3. First estimate: candidate poses from each pair's searches scored by edge alignment.
   progress("search", 0.0);
   FirstEstimateOptions search;
   search.initial = options.initial;
   search.initial_radius_deg = options.initial_radius_deg;
-  const SearchScorers scorers(image_edges, camera);
-  const AlignmentScorer &middle = scorers.middle, &fine = scorers.fine;
-  const std::vector<LineDirection> vanishing = vanishingDirections(vanishingSegments(image), camera);
-  std::vector<RotationCandidate> candidates = findFirstEstimates(lidar_edges, vanishing, scorers, search);
+  std::vector<std::vector<RotationCandidate>> per_pair;
+  for (const auto& e : evidence) per_pair.push_back(findFirstEstimates(e->lidar_edges, e->vanishing, e->scorers, search));
+  std::vector<RotationCandidate> candidates = interleaved(per_pair);
   clock.lap("search");
   if (candidates.empty()) return failed(result, "no rotation brings the LiDAR edges into the image");
 
+  // What the verification and the final estimate score and fit: every pair's share.
+  std::vector<PairEdges> fit_edges, all_edges;
+  std::vector<ScoredEdges> search_middle, search_fine, held_out_middle, held_out_fine;
+  for (const auto& e : evidence) {
+    fit_edges.push_back(e->fitEdges());
+    all_edges.push_back(e->allEdges());
+    search_middle.push_back({&e->search_sample, &e->scorers.middle});
+    search_fine.push_back({&e->search_sample, &e->scorers.fine});
+    held_out_middle.push_back({&e->held_out_sample, &e->scorers.middle});
+    held_out_fine.push_back({&e->held_out_sample, &e->scorers.fine});
+  }
+
   // 4. Verify: refine the best candidates in 6 DoF on one half of the edges and rank them by the alignment of
   // the other half. Refinement pulls any pose onto some edges; only a right pose also aligns edges it never saw.
+  // With several pairs, at least every pair's best two are verified, on all pairs together.
   progress("verify", 0.0);
-  const auto [fit_depth, held_out_depth] = splitByStructure(edges_by_kind.depth);
-  const auto [fit_intensity, held_out_intensity] = splitByStructure(edges_by_kind.intensity);
-  const std::vector<EdgeGroup> fit_groups{{&fit_depth, FeatureKind::DepthEdge},
-                                          {&fit_intensity, FeatureKind::IntensityLine}};
-  const EdgeCloud held_out_sample = subsampled(LidarEdges{held_out_depth, held_out_intensity}.all(), 3000);
-  const EdgeCloud search_sample = subsampled(lidar_edges, 1500);
-  const std::size_t verify_count = std::min<std::size_t>(candidates.size(), 6);
+  const std::size_t verify_count = std::min<std::size_t>(candidates.size(), std::max<std::size_t>(6, 2 * pairs.size()));
   EdgeRefinementOptions refine;
   refine.optimiser.distribution_weights = options.distribution_weights;
   struct Verified {
@@ -125,14 +130,15 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   std::vector<Verified> verified;
   for (std::size_t i = 0; i < verify_count; ++i) {
     progress("verify", double(i) / verify_count);
-    const RotationCandidate located = searchCentre(search_sample, {&middle, &fine, &fine}, candidates[i], 0.5, 0.1);
-    OptimisationResult r = refineWithEdges(fit_groups, {}, pyramid, located.T_camera_lidar, refine);
+    const RotationCandidate located =
+        searchCentre({search_middle, search_fine, search_fine}, candidates[i], 0.5, 0.1);
+    OptimisationResult r = refineWithEdges(fit_edges, {}, located.T_camera_lidar, refine);
     // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win;
     // judged (below) per visible point, which is comparable across scenes and mountings. Ranked on the finest
     // maps: the middle maps' blur cannot tell decimetres of translation apart (measured: from the exact truth,
     // a candidate 12 cm away won on them).
-    const double s = fine.score(held_out_sample, r.T_camera_lidar);
-    const double visible = middle.visibleFraction(held_out_sample, r.T_camera_lidar);
+    const double s = combinedScore(held_out_fine, r.T_camera_lidar);
+    const double visible = combinedVisibleFraction(held_out_middle, r.T_camera_lidar);
     spdlog::debug("candidate {}: search score {:.4f}, held-out score {:.4f}, {} features", i, candidates[i].score, s,
                   r.active);
     verified.push_back({std::move(r), s, visible > 0.02 ? s / visible : 0.0});
@@ -143,13 +149,11 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
   Verified& best = verified.front();
   // The final estimate uses every edge, from the verified pose; a second refinement from a start half a degree
   // and 3 cm away must reach the same answer, or the alignment has no single optimum to trust.
-  const std::vector<EdgeGroup> all_edges{{&edges_by_kind.depth, FeatureKind::DepthEdge},
-                                         {&edges_by_kind.intensity, FeatureKind::IntensityLine}};
   const Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
-  best.refined = refineWithEdges(all_edges, {}, pyramid, verified_pose, refine);
+  best.refined = refineWithEdges(all_edges, {}, verified_pose, refine);
   const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
   const OptimisationResult check =
-      refineWithEdges(all_edges, {}, pyramid, perturbLeft(verified_pose, nudge), refine);
+      refineWithEdges(all_edges, {}, perturbLeft(verified_pose, nudge), refine);
   const double disagreement_deg =
       rotationAngleDeg(check.T_camera_lidar.rotation() * best.refined.T_camera_lidar.rotation().transpose());
   const double disagreement_m = (check.T_camera_lidar.translation() - best.refined.T_camera_lidar.translation()).norm();
@@ -171,14 +175,18 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
     }
   }
   result.statistics["runner_up_score"] = runner_up;
-  result.statistics["peak_contrast"] = fine.peakContrast(held_out_sample, best.refined.T_camera_lidar);
+  result.statistics["peak_contrast"] = combinedPeakContrast(held_out_fine, best.refined.T_camera_lidar);
+  if (pairs.size() > 1)
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      result.statistics["alignment_score_pair" + std::to_string(i + 1)] =
+          combinedScore({held_out_fine[i]}, best.refined.T_camera_lidar);
   result.statistics["residual_rms_px"] = best.refined.rms_px;
   result.statistics["iterations"] = best.refined.iterations;
   for (const FeatureKind kind : best.refined.kinds) ++result.feature_counts[featureKindName(kind)];
 
   // 5. Uncertainty and warnings.
   // The Hessian's translation deviations are widened to what the alignment itself can tell apart.
-  const Eigen::Vector3d slides = indistinguishableShifts(held_out_sample, fine, best.refined.T_camera_lidar);
+  const Eigen::Vector3d slides = indistinguishableShifts(held_out_fine, best.refined.T_camera_lidar);
   Vector6d widen = Vector6d::Ones();
   for (int k = 0; k < 3; ++k) {
     const double sd = std::sqrt(std::max(best.refined.covariance(3 + k, 3 + k), 1e-12));
@@ -192,6 +200,7 @@ CalibrationResult calibrate(const PointCloud& input_cloud, const ImageU8& image,
     diagnostics->feature_pixels.clear();
     for (const auto& l : best.refined.linearizations) diagnostics->feature_pixels.push_back(l.pixel);
     diagnostics->feature_kinds = best.refined.kinds;
+    diagnostics->feature_pairs = best.refined.pairs;
     diagnostics->contributions = best.refined.analysis.contributions;
     diagnostics->weights = best.refined.analysis.weights;
   }

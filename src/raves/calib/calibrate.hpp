@@ -1,6 +1,7 @@
 #pragma once
 // The targetless calibration pipeline: pre-processing, a first estimate with no prior (or around a rough one),
-// multi-type feature refinement with distribution weights, uncertainty and an honest status.
+// multi-type feature refinement with distribution weights, uncertainty and an honest status; from one
+// (cloud, image) pair or several of one rig.
 #include <Eigen/Geometry>
 #include <functional>
 #include <optional>
@@ -31,11 +32,23 @@ struct CalibrationDiagnostics {
   Eigen::Isometry3d T_initial = Eigen::Isometry3d::Identity();  ///< the verified first estimate
   std::vector<Eigen::Vector2d> feature_pixels;                   ///< final features, where they project
   std::vector<FeatureKind> feature_kinds;
+  std::vector<int> feature_pairs;                                ///< the (cloud, image) pair of each feature
   std::vector<Eigen::Matrix<double, 6, 1>> contributions;        ///< per feature, paper Eq. 7
   std::vector<double> weights;
 };
 
+/// One view of the rig: a cloud (a scan, accumulated scans or a local map) and the image taken with it.
+struct CalibrationPair {
+  const PointCloud* cloud;
+  const ImageU8* image;
+};
+
 CalibrationResult calibrate(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
+                            const CalibrationOptions& options = {}, CalibrationDiagnostics* diagnostics = nullptr);
+
+/// Several pairs of one rig (one camera, one extrinsic), e.g. different scenes or frames of a drive: every pair's
+/// search proposes candidates, all pairs verify them, and one refinement fits the factors of all pairs.
+CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const CameraModel& camera,
                             const CalibrationOptions& options = {}, CalibrationDiagnostics* diagnostics = nullptr);
 
 }  // namespace raves

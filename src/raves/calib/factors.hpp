@@ -29,6 +29,7 @@ struct PointFactor {
   Eigen::Vector3d p_lidar;
   Eigen::Vector2d q_image;
   FeatureKind kind = FeatureKind::IntensityPoint;
+  int pair = 0;  ///< the (cloud, image) pair it comes from, when several are calibrated together
 
   std::optional<Linearization> linearize(const CameraModel& camera, const Eigen::Isometry3d& T_camera_lidar) const;
 };
@@ -40,6 +41,7 @@ struct LineFactor {
   Eigen::Vector2d q_image;
   Eigen::Vector2d n_image;
   FeatureKind kind = FeatureKind::DepthEdge;
+  int pair = 0;  ///< the (cloud, image) pair it comes from, when several are calibrated together
 
   std::optional<Linearization> linearize(const CameraModel& camera, const Eigen::Isometry3d& T_camera_lidar) const;
 };

@@ -10,11 +10,12 @@ namespace raves {
 
 namespace {
 
-// The factors that project into the image, linearised, with their kind and their index in the factor set
+// The factors that project into the image, linearised, with their kind, pair and their index in the factor set
 // (points first, then lines).
 struct Linearized {
   std::vector<Linearization> rows;
   std::vector<FeatureKind> kinds;
+  std::vector<int> pairs;
   std::vector<std::size_t> factor_index;
 };
 
@@ -27,6 +28,7 @@ Linearized linearizeAll(const FactorSet& factors, const CameraModel& camera, con
       if (auto l = f.linearize(camera, T); l && camera.inImage(l->pixel)) {
         out.rows.push_back(*l);
         out.kinds.push_back(f.kind);
+        out.pairs.push_back(f.pair);
         out.factor_index.push_back(index);
       }
       ++index;
@@ -156,6 +158,7 @@ OptimisationResult optimise(const FactorSet& factors, const CameraModel& camera,
   result.T_camera_lidar = T;
   result.linearizations = final_lin.rows;
   result.kinds = final_lin.kinds;
+  result.pairs = final_lin.pairs;
   result.active = final_lin.rows.size();
   if (!final_lin.rows.empty()) {
     result.analysis = analyseDistribution(final_lin.rows);

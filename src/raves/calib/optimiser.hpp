@@ -34,6 +34,7 @@ struct OptimisationResult {
   DistributionAnalysis analysis;         ///< at the solution, over the active factors
   std::vector<Linearization> linearizations;  ///< of the active factors, in analysis order
   std::vector<FeatureKind> kinds;             ///< kind of each active factor
+  std::vector<int> pairs;                     ///< (cloud, image) pair of each active factor
 };
 
 OptimisationResult optimise(const FactorSet& factors, const CameraModel& camera, const Eigen::Isometry3d& initial,

@@ -36,10 +36,20 @@ struct EdgeRefinementOptions {
   OptimiserOptions optimiser;
 };
 
+/// One (cloud, image) pair's edge groups and its image's pyramid.
+struct PairEdges {
+  std::vector<EdgeGroup> groups;
+  const EdgePyramid* pyramid;
+};
+
 /// Refines T from `initial`; `extra` (e.g. matched intensity points, in full-resolution pixels) joins the
 /// full-resolution rounds unchanged.
 OptimisationResult refineWithEdges(const std::vector<EdgeGroup>& groups, const FactorSet& extra,
                                    const EdgePyramid& pyramid, const Eigen::Isometry3d& initial,
                                    const EdgeRefinementOptions& options);
+/// The same over several pairs of one rig, all factors in one optimisation: the images come from one camera,
+/// so their pyramids share levels and pixel units. Each factor carries its pair's index.
+OptimisationResult refineWithEdges(const std::vector<PairEdges>& pairs, const FactorSet& extra,
+                                   const Eigen::Isometry3d& initial, const EdgeRefinementOptions& options);
 
 }  // namespace raves

@@ -64,10 +64,17 @@ std::vector<Eigen::Vector3d> centreGrid(const Eigen::Vector3d& middle, double ra
   return centres;
 }
 
-RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer& scorer, RotationCandidate best,
+RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer& scorer, RotationCandidate start,
                                   double initial_step_deg, double final_step_deg, bool with_translation,
                                   double translation_step_m, double max_centre_shift_m) {
-  best.score = scorer.score(edges, best.T_camera_lidar);
+  return polishCandidate({{&edges, &scorer}}, start, initial_step_deg, final_step_deg, with_translation,
+                         translation_step_m, max_centre_shift_m);
+}
+
+RotationCandidate polishCandidate(const std::vector<ScoredEdges>& pairs, RotationCandidate best,
+                                  double initial_step_deg, double final_step_deg, bool with_translation,
+                                  double translation_step_m, double max_centre_shift_m) {
+  best.score = combinedScore(pairs, best.T_camera_lidar);
   const Eigen::Vector3d start_centre = best.T_camera_lidar.inverse().translation();
   const int dims = with_translation ? 6 : 3;
   double step = initial_step_deg * kDegToRad, tstep = translation_step_m;
@@ -87,7 +94,7 @@ RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer&
           candidate.translation() += d.tail<3>();
           if ((candidate.inverse().translation() - start_centre).norm() > max_centre_shift_m) continue;
         }
-        const double s = scorer.score(edges, candidate);
+        const double s = combinedScore(pairs, candidate);
         if (s > best.score) {
           best = {candidate, s};
           moved = true;
@@ -102,10 +109,16 @@ RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer&
 
 RotationCandidate searchCentre(const EdgeCloud& edges, const std::vector<const AlignmentScorer*>& scorers,
                                RotationCandidate start, double radius_m, double step_m) {
+  std::vector<std::vector<ScoredEdges>> rounds;
+  for (const AlignmentScorer* scorer : scorers) rounds.push_back({{&edges, scorer}});
+  return searchCentre(rounds, start, radius_m, step_m);
+}
+
+RotationCandidate searchCentre(const std::vector<std::vector<ScoredEdges>>& rounds, RotationCandidate start,
+                               double radius_m, double step_m) {
   RotationCandidate best = start;
-  for (const AlignmentScorer* round_scorer : scorers) {
-    const AlignmentScorer& scorer = *round_scorer;
-    best.score = scorer.score(edges, best.T_camera_lidar);
+  for (const std::vector<ScoredEdges>& pairs : rounds) {
+    best.score = combinedScore(pairs, best.T_camera_lidar);
     const Eigen::Matrix3d R = best.T_camera_lidar.rotation();
     const std::vector<Eigen::Vector3d> centres =
         centreGrid(best.T_camera_lidar.inverse().translation(), radius_m, step_m);
@@ -113,20 +126,20 @@ RotationCandidate searchCentre(const EdgeCloud& edges, const std::vector<const A
     tbb::parallel_for(std::size_t(0), centres.size(), [&](std::size_t i) {
       Eigen::Isometry3d T = best.T_camera_lidar;
       T.translation() = -(R * centres[i]);
-      scores[i] = scorer.score(edges, T);
+      scores[i] = combinedScore(pairs, T);
     });
     const std::size_t top = std::max_element(scores.begin(), scores.end()) - scores.begin();
     if (scores[top] > best.score) {
       best.T_camera_lidar.translation() = -(R * centres[top]);
       best.score = scores[top];
     }
-    best = polishCandidate(edges, scorer, best, 1.0, 0.125);
+    best = polishCandidate(pairs, best, 1.0, 0.125);
     radius_m /= 3;
     step_m /= 3;
   }
   // A blurred score's peak can sit decimetres from the sharp one: keep the start when, polished, it scores
   // better on the finest map.
-  const RotationCandidate kept = polishCandidate(edges, *scorers.back(), start, 1.0, 0.125);
+  const RotationCandidate kept = polishCandidate(rounds.back(), start, 1.0, 0.125);
   return kept.score > best.score ? kept : best;
 }
 

@@ -55,6 +55,10 @@ std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std
 RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer& scorer, RotationCandidate start,
                                   double initial_step_deg, double final_step_deg, bool with_translation = false,
                                   double translation_step_m = 0.05, double max_centre_shift_m = 0.2);
+/// The same over several pairs of one rig, raising their combined score.
+RotationCandidate polishCandidate(const std::vector<ScoredEdges>& pairs, RotationCandidate start,
+                                  double initial_step_deg, double final_step_deg, bool with_translation = false,
+                                  double translation_step_m = 0.05, double max_centre_shift_m = 0.2);
 
 /// Exhaustive search for the camera centre with the rotation held: every centre of a `step_m` grid within
 /// `radius_m` of the start's, then on grids a third as wide around the best, one round per scorer (coarse to
@@ -63,5 +67,8 @@ RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer&
 /// score resolves centres the pattern search would walk past.
 RotationCandidate searchCentre(const EdgeCloud& edges, const std::vector<const AlignmentScorer*>& scorers,
                                RotationCandidate start, double radius_m, double step_m);
+/// The same over several pairs of one rig: `rounds` holds, per round, each pair's edges and scorer.
+RotationCandidate searchCentre(const std::vector<std::vector<ScoredEdges>>& rounds, RotationCandidate start,
+                               double radius_m, double step_m);
 
 }  // namespace raves

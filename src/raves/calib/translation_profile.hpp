@@ -4,6 +4,7 @@
 // line are far from independent, so the Hessian's covariance claims millimetres even where a far scene lets
 // the translation slide by decimetres with the rotation compensating; this profile measures the slide.
 #include <Eigen/Core>
+#include <vector>
 
 #include "raves/calib/alignment_score.hpp"
 
@@ -19,6 +20,9 @@ struct TranslationProfileOptions {
 /// (`max_shift_m` when even that does).
 Eigen::Vector3d indistinguishableShifts(const EdgeCloud& edges, const AlignmentScorer& scorer,
                                         const Eigen::Isometry3d& T_camera_lidar,
+                                        const TranslationProfileOptions& options = {});
+/// The same over several pairs of one rig, by their combined score.
+Eigen::Vector3d indistinguishableShifts(const std::vector<ScoredEdges>& pairs, const Eigen::Isometry3d& T_camera_lidar,
                                         const TranslationProfileOptions& options = {});
 
 }  // namespace raves
