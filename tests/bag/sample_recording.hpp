@@ -1,12 +1,8 @@
 #pragma once
-// A small recording with every supported message kind and known values, written in any of the formats, and
-// a helper that runs the command line.
+// A small recording with every supported message kind and known values, written in any of the formats.
 #include <opencv2/imgcodecs.hpp>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
-#include <sys/wait.h>
 
 #include "bag_writers.hpp"
 #include "test_support.hpp"
@@ -106,20 +102,6 @@ inline std::filesystem::path writeSample(Format format, const std::filesystem::p
     case Format::Ros2SqliteZstd: writeRos2Sqlite(dir / "s_ros2", messages, true); return dir / "s_ros2";
   }
   return {};
-}
-
-struct CliRun {
-  int exit_code;
-  std::string output;  ///< stdout and stderr
-};
-inline CliRun runCli(const std::string& args) {
-  const std::string command = "\"" + cliPath().string() + "\" " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }

@@ -1,7 +1,10 @@
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <array>
+#include <cstdio>
 #include <cstdlib>
 
 namespace raves::test {
@@ -27,6 +30,18 @@ std::filesystem::path scratchDir() {
 std::filesystem::path cliPath() {
   const char* env = std::getenv("RAVES_CLI");
   return env ? env : RAVES_CLI_PATH;
+}
+
+CliRun runCli(const std::string& args) {
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) on a literal + string chain here.
+  std::string command = "\"";
+  command += cliPath().string() + "\" " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buffer;
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
 }  // namespace raves::test

@@ -15,6 +15,14 @@ std::filesystem::path scratchDir();
 /// The built raves-calib executable (for end-to-end tests of the command line).
 std::filesystem::path cliPath();
 
+struct CliRun {
+  int exit_code;
+  std::string output;  ///< stdout and stderr
+};
+
+/// Runs the built raves-calib with `args` (a shell command line) and waits for it.
+CliRun runCli(const std::string& args);
+
 }  // namespace raves::test
 
 /// Skips the current test when ../shared/data is absent; otherwise binds `dir` to it.
