@@ -57,7 +57,8 @@ std::string writeGuess(const Eigen::Isometry3d& truth, const Guess& guess, unsig
 
 Outcome calibrateViews(const std::vector<View>& views, const std::string& camera, const Eigen::Isometry3d& truth,
                        const std::vector<std::string>& extra, const fs::path& out) {
-  std::vector<std::string> args{raves::bench::cliPath(), "--quiet", "calibrate", "--camera", camera, "--out", out.string()};
+  std::vector<std::string> args{raves::bench::cliPath(), "--quiet", "calibrate", "--camera", camera,
+                                "--out", out.string()};
   if (views.size() == 1) {
     args.insert(args.end(), {"--cloud", views[0].cloud, "--image", views[0].image});
   } else {
@@ -150,7 +151,7 @@ void simulatedRigs(int rigs, int first_seed, const Guess& guess, const fs::path&
 // The KITTI drive: frame 10 alone, and frames 0, 5, 10, 15, 19 as pairs.
 void kittiDrive(const fs::path& data, const fs::path& work) {
   const auto cases = nlohmann::json::parse(std::ifstream(data / "cases.json"));
-  for (const auto& entry : cases) {
+  for (const auto& entry : cases["cases"]) {
     if (entry["id"] != "kitti-raw-0926-sequence") continue;
     fs::create_directories(work);
     std::ofstream(work / "camera.json") << entry["camera"].dump();
@@ -160,7 +161,9 @@ void kittiDrive(const fs::path& data, const fs::path& work) {
     const Eigen::Isometry3d truth = raves::fromMatrix(m);
     const auto& lidar = entry["sequence"]["lidar"];
     const auto& images = entry["sequence"]["images"];
-    auto view = [&](std::size_t i) { return View{(data / lidar[i].get<std::string>()).string(), (data / images[i].get<std::string>()).string()}; };
+    auto view = [&](std::size_t i) {
+      return View{(data / lidar[i].get<std::string>()).string(), (data / images[i].get<std::string>()).string()};
+    };
     const std::string camera = (work / "camera.json").string();
     printRow("kitti drive frame 10 alone", calibrateViews({view(10)}, camera, truth, {}, work / "frame10"));
     std::vector<View> five;

@@ -87,8 +87,10 @@ void writeInputs(const std::filesystem::path& path, const CalibrateArgs& args) {
 void writeViewOutputs(const std::filesystem::path& out, std::size_t index, const View& view, const CameraModel& camera,
                       const CalibrationResult& result, const CalibrationDiagnostics& diagnostics) {
   const std::string suffix = index == 0 ? "" : "_pair" + std::to_string(index + 1);
-  writeImage(out / ("overlay_initial" + suffix + ".png"), drawOverlay(view.image, view.cloud, camera, diagnostics.T_initial));
-  writeImage(out / ("overlay_refined" + suffix + ".png"), drawOverlay(view.image, view.cloud, camera, result.T_camera_lidar));
+  writeImage(out / ("overlay_initial" + suffix + ".png"),
+             drawOverlay(view.image, view.cloud, camera, diagnostics.T_initial));
+  writeImage(out / ("overlay_refined" + suffix + ".png"),
+             drawOverlay(view.image, view.cloud, camera, result.T_camera_lidar));
   std::vector<Eigen::Vector2d> pixels;
   std::vector<double> totals;
   for (std::size_t i = 0; i < diagnostics.contributions.size(); ++i)
@@ -164,8 +166,8 @@ void addCalibrateCommand(CLI::App& app) {
                   "Point cloud file (.pcd, .ply, KITTI .bin), directory or glob; repeat for several scans of a static "
                   "rig, which are merged without what moved between them");
   auto* local_map = cmd->add_flag("--local-map", args->local_map,
-                                  "The clouds (of each --pair) are consecutive sweeps of a moving rig: deskew, register "
-                                  "and merge them into a local map first");
+                                  "The clouds (of each --pair) are consecutive sweeps of a moving rig: deskew, "
+                                  "register and merge them into a local map first");
   cmd->add_option("--image-sweep", args->image_sweep,
                   "With --local-map: the sweep taken with the image, counting from 0 (default: count / 2)")
       ->check(CLI::NonNegativeNumber)

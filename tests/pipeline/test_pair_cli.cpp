@@ -34,8 +34,9 @@ TEST(PairCli, TwoScenesOfOneRigGiveOneExtrinsic) {
   const Eigen::Isometry3d truth = readExtrinsic(dir / "a" / "ground_truth.json");
   ASSERT_TRUE(readExtrinsic(dir / "b" / "ground_truth.json").isApprox(truth, 1e-9)) << "one rig";
 
-  const auto run = test::runCli("--quiet calibrate " + pairArgument(dir / "a") + " " + pairArgument(dir / "b") +
-                                " --camera " + (dir / "a" / "camera.yaml").string() + " --out " + (dir / "out").string());
+  const auto run =
+      test::runCli("--quiet calibrate " + pairArgument(dir / "a") + " " + pairArgument(dir / "b") + " --camera " +
+                   (dir / "a" / "camera.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
   const CalibrationResult r = readCalibration(dir / "out" / "calibration.json");
   EXPECT_TRUE(r.ok) << r.failure_reason;

@@ -36,14 +36,23 @@ CalibrationResult failed(CalibrationResult result, std::string reason) {
   return result;
 }
 
-// Each pair's candidates in turn, best first: every pair's best, then every pair's second, ...
+// Each pair's candidates in turn, best first: every pair's best, then every pair's second, ... A pose already
+// taken (the guess, which every pair proposes) is taken once.
 std::vector<RotationCandidate> interleaved(const std::vector<std::vector<RotationCandidate>>& per_pair) {
   std::vector<RotationCandidate> all;
+  auto taken = [&](const RotationCandidate& c) {
+    return std::any_of(all.begin(), all.end(), [&](const RotationCandidate& a) {
+      return a.T_camera_lidar.matrix() == c.T_camera_lidar.matrix();
+    });
+  };
   for (std::size_t rank = 0;; ++rank) {
-    const std::size_t before = all.size();
-    for (const auto& candidates : per_pair)
-      if (rank < candidates.size()) all.push_back(candidates[rank]);
-    if (all.size() == before) return all;
+    bool any_left = false;
+    for (const auto& candidates : per_pair) {
+      if (rank >= candidates.size()) continue;
+      any_left = true;
+      if (!taken(candidates[rank])) all.push_back(candidates[rank]);
+    }
+    if (!any_left) return all;
   }
 }
 
@@ -81,14 +90,16 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   progress("features", 0.0);
   std::vector<std::unique_ptr<PairEvidence>> evidence;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const PairEvidence& e = *evidence.emplace_back(std::make_unique<PairEvidence>(std::move(clouds[i]), *pairs[i].image, camera));
+    const PairEvidence& e =
+        *evidence.emplace_back(std::make_unique<PairEvidence>(std::move(clouds[i]), *pairs[i].image, camera));
     result.feature_counts["lidar_depth_edge_points"] += int(e.edges_by_kind.depth.size());
     result.feature_counts["lidar_intensity_edge_points"] += int(e.edges_by_kind.intensity.size());
     result.feature_counts["image_edge_pixels"] += int(e.pyramid.finest().edges.pixels.size());
     if (e.lidar_edges.size() < 50)
       return failed(result, pairLabel(i) + "the cloud has almost no depth edges (" +
                                 std::to_string(e.lidar_edges.size()) + "): the scene gives nothing to align");
-    if (e.pyramid.finest().edges.pixels.size() < 200) return failed(result, pairLabel(i) + "the image has almost no edges");
+    if (e.pyramid.finest().edges.pixels.size() < 200)
+      return failed(result, pairLabel(i) + "the image has almost no edges");
   }
   clock.lap("features");
 
@@ -98,7 +109,10 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   search.initial = options.initial;
   search.initial_radius_deg = options.initial_radius_deg;
   std::vector<std::vector<RotationCandidate>> per_pair;
-  for (const auto& e : evidence) per_pair.push_back(findFirstEstimates(e->lidar_edges, e->vanishing, e->scorers, search));
+  for (const auto& e : evidence) {
+    progress("search", double(per_pair.size()) / evidence.size());
+    per_pair.push_back(findFirstEstimates(e->lidar_edges, e->vanishing, e->scorers, search));
+  }
   std::vector<RotationCandidate> candidates = interleaved(per_pair);
   clock.lap("search");
   if (candidates.empty()) return failed(result, "no rotation brings the LiDAR edges into the image");
