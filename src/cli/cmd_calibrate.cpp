@@ -175,9 +175,10 @@ void addCalibrateCommand(CLI::App& app) {
   cmd->add_option("--image", args->image, "Camera image (any format OpenCV reads)")->check(CLI::ExistingFile);
   auto* pair = cmd->add_option(
       "--pair", args->pairs,
-      "CLOUD,IMAGE: one view of the rig (CLOUD as for --cloud); repeat for several views of one rig (other scenes "
-      "or frames of a drive, one camera and one extrinsic), calibrated together instead of --cloud and --image. "
-      "The first pair's overlays, heat map and coloured cloud have the usual names, pair N's end in _pairN");
+      "CLOUD,IMAGE: one view of the rig (CLOUD a file, directory or glob as for --cloud); repeat for several views "
+      "of one rig (other scenes or frames of a drive: one camera, one extrinsic), calibrated together instead of "
+      "--cloud and --image. The first pair's overlays, heat map and coloured cloud have the usual names, pair N's "
+      "end in _pairN (overlay_refined_pair2.png, ...); statistics give each pair's alignment");
   pair->excludes(cmd->get_option("--cloud"))->excludes(cmd->get_option("--image"));
   cmd->add_option("--camera", args->camera,
                   "Camera intrinsics: ROS camera_info YAML, OpenCV YAML, JSON or KITTI calibration text (with --bag: "
