@@ -2,10 +2,7 @@
 // the checkerboard NRE and the targetless scores on a simulated pair; --quiet and --verbose work after any
 // subcommand.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -17,20 +14,8 @@
 namespace raves {
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string output;  ///< stdout and stderr
-};
-
-CliRun runCli(const std::string& args) {
-  const std::string command = "\"" + test::cliPath().string() + "\" " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using test::CliRun;
+using test::runCli;
 
 nlohmann::json readJson(const std::filesystem::path& path) { return nlohmann::json::parse(std::ifstream(path)); }
 

@@ -2,9 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
-#include <sys/wait.h>
 
 #include "io_test_helpers.hpp"
 #include "raves/io/camera_io.hpp"
@@ -15,19 +12,8 @@
 using namespace raves;
 
 namespace {
-struct CliRun {
-  int exit_code;
-  std::string output;  ///< stdout and stderr
-};
-CliRun runCli(const std::string& args) {
-  const std::string command = "\"" + test::cliPath().string() + "\" " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using test::CliRun;
+using test::runCli;
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 }  // namespace
 
