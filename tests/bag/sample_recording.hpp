@@ -1,6 +1,5 @@
 #pragma once
-// A small recording with every supported message kind and known values, written in any of the formats, and
-// a helper that runs the command line.
+// A small recording with every supported message kind and known values, written in any of the formats.
 #include <opencv2/imgcodecs.hpp>
 
 #include <cmath>

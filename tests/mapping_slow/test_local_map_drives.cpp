@@ -115,8 +115,11 @@ TEST(RealData, KittiDriveMapsAllTwentySweeps) {
   EXPECT_GT(first, 0.2);
   for (double s : steps) EXPECT_NEAR(s, first, 0.25 * first);
   EXPECT_GT(map.trajectory.back().T_map_lidar.translation().x(), map.trajectory.front().T_map_lidar.translation().x());
-  for (std::size_t k = 0; k < map.trajectory.size(); ++k)
-    if (int(k) != map.reference_sweep) EXPECT_LT(map.trajectory[k].rms_m, 0.06) << k;
+  for (std::size_t k = 0; k < map.trajectory.size(); ++k) {
+    if (int(k) != map.reference_sweep) {
+      EXPECT_LT(map.trajectory[k].rms_m, 0.06) << k;
+    }
+  }
   EXPECT_GT(map.removed, 0u);  // the cars around the ego move
 }
 

@@ -36,12 +36,12 @@ MatchedEvidence matchedEvidence(const PointCloud& cloud, const ImageU8& image, c
 }
 
 FactorSet agreeingPointFactors(const std::vector<LiftedMatch>& matches, const CameraModel& camera,
-                               const Eigen::Isometry3d& T_camera_lidar, double max_px) {
+                               const Eigen::Isometry3d& T_camera_lidar, double max_px, int pair) {
   FactorSet factors;
   for (const LiftedMatch& m : matches) {
     const auto pixel = camera.project(T_camera_lidar * m.p_lidar);
     if (pixel && (*pixel - m.q_image).norm() <= max_px)
-      factors.points.push_back({m.p_lidar, m.q_image, FeatureKind::IntensityPoint});
+      factors.points.push_back({m.p_lidar, m.q_image, FeatureKind::IntensityPoint, pair});
   }
   return factors;
 }

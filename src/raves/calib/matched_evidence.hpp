@@ -30,8 +30,9 @@ double angularDensity(const PointCloud& cloud);
 MatchedEvidence matchedEvidence(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
                                 const Matcher& matcher, double min_density = 40.0);
 
-/// The matches that `T_camera_lidar` projects within `max_px` of their image pixel, as intensity point factors.
+/// The matches that `T_camera_lidar` projects within `max_px` of their image pixel, as intensity point factors
+/// of pair `pair`.
 FactorSet agreeingPointFactors(const std::vector<LiftedMatch>& matches, const CameraModel& camera,
-                               const Eigen::Isometry3d& T_camera_lidar, double max_px);
+                               const Eigen::Isometry3d& T_camera_lidar, double max_px, int pair = 0);
 
 }  // namespace raves
