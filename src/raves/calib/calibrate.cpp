@@ -155,11 +155,8 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   to_verify.insert(to_verify.end(), matched_candidates.begin(),
                    matched_candidates.begin() + std::min(matched_candidates.size(), 2 * pairs.size()));
   const std::size_t verify_count = to_verify.size();
-  // The coarse maps' blur needs fewer points, as in the search.
-  std::vector<EdgeCloud> coarse_samples;
-  for (const auto& e : evidence) coarse_samples.push_back(subsampled(e->search_sample, 600));
   std::vector<ScoredEdges> search_coarse;
-  for (std::size_t i = 0; i < evidence.size(); ++i) search_coarse.push_back({&coarse_samples[i], &evidence[i]->scorers.coarse});
+  for (const auto& e : evidence) search_coarse.push_back({&e->search_sample, &e->scorers.coarse});
   EdgeRefinementOptions refine;
   refine.optimiser.distribution_weights = options.distribution_weights;
   struct Verified {

@@ -213,7 +213,7 @@ RotationCandidate searchCentreAndRotation(const std::vector<ScoredEdges>& coarse
     const Eigen::Vector3d c = p.T_camera_lidar.inverse().translation();
     if (std::any_of(tried.begin(), tried.end(), [&](const auto& t) { return (t - c).norm() < 1.5 * step_m; })) continue;
     tried.push_back(c);
-    const RotationCandidate located = searchCentre(rounds, p, step_m, step_m / 4);
+    const RotationCandidate located = searchCentre(rounds, p, step_m, step_m / 5);
     if (located.score > best.score) best = located;
   }
   return best;
