@@ -2,10 +2,12 @@
 // case file (simulated with `raves-calib simulate`) and on every non-cropped pair in ../shared/data when present.
 // Per case: rotation and translation error against the ground truth and the checkerboard NRE where a board is
 // in view (both by `raves-calib evaluate`), wall time and peak memory of calibrate; then a summary.
-// Usage: accuracy [--cases FILE] [--data DIR] [--short] [--no-real] [--ablation] [--guess DEG METRES] [--work DIR]
+// Usage: accuracy [--cases FILE] [--data DIR] [--short] [--no-real] [--ablation] [--guess DEG METRES]
+//                 [--guess-no-translation DEG] [--work DIR]
 //   --short     the first 2 simulated cases and the first real pair (for CI)
 //   --ablation  every case twice, with and without the feature-distribution weights (the paper's ablation)
 //   --guess     calibrate from an initial guess: the ground truth turned DEG about a random axis and moved METRES
+//   --guess-no-translation  the ground truth turned DEG about a random axis, with its translation set to zero
 #include <unistd.h>
 
 #include <algorithm>
@@ -112,6 +114,7 @@ std::vector<Case> realCases(const fs::path& data, const fs::path& work) {
 
 struct Guess {
   double degrees = 0.0, metres = 0.0;
+  bool zero_translation = false;
 };
 
 // The ground truth moved by the guess offset in a direction drawn from `seed`, written as an extrinsic file.
@@ -127,6 +130,7 @@ std::string writeGuess(const Case& c, const Guess& guess, unsigned seed, const f
   const Eigen::Vector3d shift = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
   T.linear() = raves::expSO3(axis * guess.degrees * raves::kDegToRad) * T.rotation();
   T.translation() += guess.metres * shift;
+  if (guess.zero_translation) T.translation().setZero();
   nlohmann::json out = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) out.push_back({T.matrix()(r, 0), T.matrix()(r, 1), T.matrix()(r, 2), T.matrix()(r, 3)});
   const fs::path path = dir / "initial.json";
@@ -223,9 +227,11 @@ int main(int argc, char** argv) {
     else if (a == "--guess" && i + 2 < argc) {
       guess = Guess{std::atof(argv[i + 1]), std::atof(argv[i + 2])};
       i += 2;
-    }
-    else {
-      std::fprintf(stderr, "usage: accuracy [--cases FILE] [--data DIR] [--short] [--no-real] [--ablation] [--guess DEG METRES] [--work DIR]\n");
+    } else if (a == "--guess-no-translation" && i + 1 < argc) {
+      guess = Guess{std::atof(argv[++i]), 0.0, true};
+    } else {
+      std::fprintf(stderr, "usage: accuracy [--cases FILE] [--data DIR] [--short] [--no-real] [--ablation] [--guess DEG METRES] "
+                           "[--guess-no-translation DEG] [--work DIR]\n");
       return 2;
     }
   }
@@ -250,7 +256,8 @@ int main(int argc, char** argv) {
     cases.insert(cases.end(), pairs.begin(), pairs.end());
   }
 
-  if (guess) std::printf("initial guess: ground truth %.1f deg and %.2f m off\n", guess->degrees, guess->metres);
+  if (guess && guess->zero_translation) std::printf("initial guess: ground truth %.1f deg off, translation 0\n", guess->degrees);
+  else if (guess) std::printf("initial guess: ground truth %.1f deg and %.2f m off\n", guess->degrees, guess->metres);
   std::printf("%-46s %8s %9s %7s %7s %8s  %s\n", "case", "rot_deg", "trans_cm", "nre_px", "time_s", "peak_MB",
               "status");
   std::vector<Outcome> weighted, unweighted, sim_rows, real_rows;
