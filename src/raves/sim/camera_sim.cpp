@@ -118,8 +118,12 @@ std::unique_ptr<CameraModel> makeCamera(CameraKind kind, double image_scale, std
                                                std::vector<double>{0.02, -0.004, 0.0005, 0.0}, 95.0 * std::numbers::pi / 180);
       break;
   }
+  // A width may ask for more than --image-scale's range: a 24-megapixel image of the 1280-wide pinhole is 5.1x.
+  const int max_width = 8 * native->width();
+  if (width && (*width <= 0 || *width > max_width))
+    throw InputError("--width", "must be in [1, " + std::to_string(max_width) + "] for this camera");
+  if (!width && (!(image_scale > 0) || image_scale > 4)) throw InputError("--image-scale", "must be in (0, 4]");
   const double scale = width ? double(*width) / native->width() : image_scale;
-  if (!(scale > 0) || scale > 4) throw InputError("--image-scale", "must be in (0, 4]");
   if (scale == 1.0) return native;
   return native->scaled(scale);
 }
