@@ -25,7 +25,9 @@ struct NormalEquations {
 NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const PlaneMap& target, const Eigen::Isometry3d& T,
                           float max_distance, double scale) {
   const Eigen::Isometry3f Tf = T.cast<float>();
-  return tbb::parallel_reduce(
+  // Deterministic: the same sums in the same order however the threads are scheduled, so a map does not depend
+  // on the machine's load (a 10-sweep drive's worst sweep varied by 0.003 deg between runs).
+  return tbb::parallel_deterministic_reduce(
       tbb::blocked_range<std::size_t>(0, source.size(), 1024), NormalEquations{},
       [&](const tbb::blocked_range<std::size_t>& r, NormalEquations acc) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
