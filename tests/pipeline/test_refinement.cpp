@@ -15,6 +15,18 @@
 namespace raves {
 namespace {
 
+// The truth turned 1 degree and moved 5.2 cm: the start of both refinements below.
+Eigen::Isometry3d startNear(const Eigen::Isometry3d& truth) {
+  Eigen::Isometry3d start = truth;
+  start.linear() = expSO3(Eigen::Vector3d(1, -2, 0.5).normalized() * 1.0 * kDegToRad) * start.rotation();
+  start.translation() += Eigen::Vector3d(0.03, 0.03, -0.03);
+  return start;
+}
+
+std::vector<EdgeGroup> edgeGroups(const LidarEdges& e) {
+  return {{&e.depth, FeatureKind::DepthEdge}, {&e.intensity, FeatureKind::IntensityLine}};
+}
+
 TEST(Refinement, ConvergesFromOneDegreeAndFiveCentimetres) {
   sim::SimulationOptions o;
   o.seed = 31;
@@ -24,11 +36,7 @@ TEST(Refinement, ConvergesFromOneDegreeAndFiveCentimetres) {
   const sim::SimulatedCase c = sim::simulate(o);
   const LidarEdges edges = extractLidarEdges(c.clouds.front());
   const EdgePyramid pyramid(c.image, *c.camera);
-  Eigen::Isometry3d start = c.T_camera_lidar;
-  start.linear() = expSO3(Eigen::Vector3d(1, -2, 0.5).normalized() * 1.0 * kDegToRad) * start.rotation();
-  start.translation() += Eigen::Vector3d(0.03, 0.03, -0.03);
-  const OptimisationResult r = refineWithEdges(
-      {{&edges.depth, FeatureKind::DepthEdge}, {&edges.intensity, FeatureKind::IntensityLine}}, {}, pyramid, start, {});
+  const OptimisationResult r = refineWithEdges(edgeGroups(edges), {}, pyramid, startNear(c.T_camera_lidar), {});
   const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * c.T_camera_lidar.rotation().transpose());
   const double translation_error = (r.T_camera_lidar.translation() - c.T_camera_lidar.translation()).norm();
   std::printf("from 1 deg / 5.2 cm: %.3f deg, %.1f cm, %zu features\n", rotation_error, 100 * translation_error,
@@ -53,14 +61,8 @@ TEST(Refinement, TwoScenesOfOneRigRefineTogether) {
   const sim::SimulatedCase b = sim::simulate(o);
   const LidarEdges edges_a = extractLidarEdges(a.clouds.front()), edges_b = extractLidarEdges(b.clouds.front());
   const EdgePyramid pyramid_a(a.image, *a.camera), pyramid_b(b.image, *b.camera);
-  auto groups = [](const LidarEdges& e) {
-    return std::vector<EdgeGroup>{{&e.depth, FeatureKind::DepthEdge}, {&e.intensity, FeatureKind::IntensityLine}};
-  };
-  Eigen::Isometry3d start = a.T_camera_lidar;
-  start.linear() = expSO3(Eigen::Vector3d(1, -2, 0.5).normalized() * 1.0 * kDegToRad) * start.rotation();
-  start.translation() += Eigen::Vector3d(0.03, 0.03, -0.03);
-  const OptimisationResult r =
-      refineWithEdges({{groups(edges_a), &pyramid_a}, {groups(edges_b), &pyramid_b}}, {}, start, {});
+  const OptimisationResult r = refineWithEdges({{edgeGroups(edges_a), &pyramid_a}, {edgeGroups(edges_b), &pyramid_b}},
+                                               {}, startNear(a.T_camera_lidar), {});
   const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * a.T_camera_lidar.rotation().transpose());
   const double translation_error = (r.T_camera_lidar.translation() - a.T_camera_lidar.translation()).norm();
   std::printf("two scenes from 1 deg / 5.2 cm: %.3f deg, %.1f cm, %zu features\n", rotation_error,

@@ -121,8 +121,10 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   std::vector<std::vector<RotationCandidate>> matched_per_pair;
   for (std::size_t i = 0; i < pairs.size() && options.matcher; ++i) {
     matched[i] = matchedEvidence(evidence[i]->cloud, *pairs[i].image, camera, *options.matcher);
-    if (!matched[i].skipped_because.empty()) spdlog::debug("{}matching route skipped: {}", pairLabel(i), matched[i].skipped_because);
-    std::erase_if(matched[i].candidates, [&](const RotationCandidate& c) { return !allowedByGuess(c.T_camera_lidar, search); });
+    if (!matched[i].skipped_because.empty())
+      spdlog::debug("{}matching route skipped: {}", pairLabel(i), matched[i].skipped_because);
+    std::erase_if(matched[i].candidates,
+                  [&](const RotationCandidate& c) { return !allowedByGuess(c.T_camera_lidar, search); });
     result.feature_counts["intensity_point_matches"] += int(matched[i].matches.size());
     matched_per_pair.push_back(matched[i].candidates);
   }
@@ -134,10 +136,11 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
 
   // What the verification and the final estimate score and fit: every pair's share.
   std::vector<PairEdges> fit_edges, all_edges;
-  std::vector<ScoredEdges> search_middle, search_fine, held_out_middle, held_out_fine;
+  std::vector<ScoredEdges> search_coarse, search_middle, search_fine, held_out_middle, held_out_fine;
   for (const auto& e : evidence) {
     fit_edges.push_back(e->fitEdges());
     all_edges.push_back(e->allEdges());
+    search_coarse.push_back({&e->search_sample, &e->scorers.coarse});
     search_middle.push_back({&e->search_sample, &e->scorers.middle});
     search_fine.push_back({&e->search_sample, &e->scorers.fine});
     held_out_middle.push_back({&e->held_out_sample, &e->scorers.middle});
@@ -146,17 +149,14 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
 
   // 4. Verify: refine the best candidates in 6 DoF on one half of the edges and rank them by the alignment of
   // the other half. Refinement pulls any pose onto some edges; only a right pose also aligns edges it never saw.
-  // With several pairs, at least every pair's best two are verified, on all pairs together.
   progress("verify", 0.0);
-  // The search's best six (at least two per pair) and the matching route's best two per pair: the route finds
-  // rotations the search ranks low.
+  // The search's best six (at least two per pair) and the matching route's best two per pair, each verified on
+  // all pairs together: the route finds rotations the search ranks low.
   const std::size_t search_count = std::min<std::size_t>(candidates.size(), std::max<std::size_t>(6, 2 * pairs.size()));
   std::vector<RotationCandidate> to_verify(candidates.begin(), candidates.begin() + search_count);
   to_verify.insert(to_verify.end(), matched_candidates.begin(),
                    matched_candidates.begin() + std::min(matched_candidates.size(), 2 * pairs.size()));
   const std::size_t verify_count = to_verify.size();
-  std::vector<ScoredEdges> search_coarse;
-  for (const auto& e : evidence) search_coarse.push_back({&e->search_sample, &e->scorers.coarse});
   EdgeRefinementOptions refine;
   refine.optimiser.distribution_weights = options.distribution_weights;
   struct Verified {
@@ -191,7 +191,8 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   // The matches the verified pose agrees with join as intensity point factors (the paper's third feature type).
   FactorSet points;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const FactorSet agreeing = agreeingPointFactors(matched[i].matches, camera, verified_pose, 4e-3 * camera.width(), int(i));
+    const FactorSet agreeing =
+        agreeingPointFactors(matched[i].matches, camera, verified_pose, 4e-3 * camera.width(), int(i));
     points.points.insert(points.points.end(), agreeing.points.begin(), agreeing.points.end());
   }
   best.refined = refineWithEdges(all_edges, points, verified_pose, refine);

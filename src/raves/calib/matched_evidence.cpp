@@ -1,23 +1,25 @@
 #include "raves/calib/matched_evidence.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
-#include <unordered_map>
+#include <vector>
 
 namespace raves {
 
 double angularDensity(const PointCloud& cloud) {
-  std::unordered_map<int, int> cells;
-  std::size_t counted = 0;
+  std::vector<std::uint32_t> cells(180 * 360, 0);  // 1 x 1 degree cells of elevation x azimuth
+  std::size_t counted = 0, occupied = 0;
   for (const auto& p : cloud.points) {
     const double range = p.norm();
     if (!(range > 0)) continue;
-    const int azimuth = int(std::floor(std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi));
-    const int elevation = int(std::floor(std::asin(p.z() / range) * 180.0 / std::numbers::pi));
-    ++cells[(elevation + 90) * 360 + azimuth + 180];
+    const int azimuth = int(std::floor(std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi)) + 180;
+    const int elevation = int(std::floor(std::asin(p.z() / range) * 180.0 / std::numbers::pi)) + 90;
+    occupied += cells[std::min(elevation, 179) * 360 + std::min(azimuth, 359)]++ == 0;
     ++counted;
   }
-  return cells.empty() ? 0.0 : double(counted) / double(cells.size());
+  return occupied ? double(counted) / double(occupied) : 0.0;
 }
 
 MatchedEvidence matchedEvidence(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,

@@ -197,7 +197,8 @@ RotationCandidate searchCentreAndRotation(const std::vector<ScoredEdges>& coarse
                                           const std::vector<std::vector<ScoredEdges>>& rounds, RotationCandidate start,
                                           double radius_m, double step_m, int keep) {
   const Eigen::Matrix3d R = start.T_camera_lidar.rotation();
-  const std::vector<Eigen::Vector3d> centres = centreGrid(start.T_camera_lidar.inverse().translation(), radius_m, step_m);
+  const std::vector<Eigen::Vector3d> centres =
+      centreGrid(start.T_camera_lidar.inverse().translation(), radius_m, step_m);
   std::vector<RotationCandidate> polished(centres.size());
   tbb::parallel_for(std::size_t(0), centres.size(), [&](std::size_t i) {
     RotationCandidate c;

@@ -72,9 +72,10 @@ RotationCandidate searchCentre(const std::vector<std::vector<ScoredEdges>>& roun
                                double radius_m, double step_m);
 
 /// searchCentre from several starts: the given one, and the `keep` best distinct centres of a `step_m` grid within
-/// `radius_m` of it, each with its rotation first polished on `coarse` (each pair's edges and coarse scorer). Rotation and centre errors trade off
-/// (near structure moves as much under a degree of rotation as under decimetres of translation), so a centre
-/// searched with a rotation degrees off settles where the two errors cancel (measured on simulated rooms).
+/// `radius_m` of it, each with its rotation first polished on `coarse` (each pair's edges and coarse scorer).
+/// Rotation and centre errors trade off (near structure moves as much under a degree of rotation as under
+/// decimetres of translation), so a centre searched with a rotation degrees off settles where the two cancel
+/// (measured on simulated rooms).
 RotationCandidate searchCentreAndRotation(const std::vector<ScoredEdges>& coarse,
                                           const std::vector<std::vector<ScoredEdges>>& rounds, RotationCandidate start,
                                           double radius_m, double step_m, int keep);
