@@ -38,7 +38,10 @@ int main(int argc, char** argv) {
     const sim::SimulatedCase c = bench::randomMountingCase(seed, lidar);
     const LidarEdges edges = extractLidarEdges(c.clouds.front());
     std::vector<EdgeGroup> groups;
-    if (features != "intensity") groups.push_back({&edges.depth, FeatureKind::DepthEdge});
+    if (features != "intensity") {
+      groups.push_back({&edges.depth, FeatureKind::DepthEdge});
+      groups.push_back({&edges.ring, FeatureKind::DepthEdge});
+    }
     if (features != "depth") groups.push_back({&edges.intensity, FeatureKind::IntensityLine});
     const EdgePyramid pyramid(c.image, *c.camera);
     const double f = c.camera->project({std::tan(0.01), 0.0, 1.0})->x() - c.camera->project({0.0, 0.0, 1.0})->x();

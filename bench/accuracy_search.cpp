@@ -52,9 +52,9 @@ int main(int argc, char** argv) {
     Eigen::Isometry3d truth_no_t = truth;
     truth_no_t.translation().setZero();
     const EdgeCloud sample = subsampled(all, 600);
-    std::printf("seed %d %s: |t| %.2f m, %zu depth + %zu intensity edges; truth scores coarse %.4f (t=0: %.4f)\n",
+    std::printf("seed %d %s: |t| %.2f m, %zu depth + %zu ring + %zu intensity edges; truth scores coarse %.4f (t=0: %.4f)\n",
                 seed, sim::sceneKindName(c.options.scene).c_str(), truth.translation().norm(), edges.depth.size(),
-                edges.intensity.size(), scorers.coarse.score(sample, truth), scorers.coarse.score(sample, truth_no_t));
+                edges.ring.size(), edges.intensity.size(), scorers.coarse.score(sample, truth), scorers.coarse.score(sample, truth_no_t));
     const auto candidates = findFirstEstimates(all, vanishing, scorers, options);
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       const auto& T = candidates[i].T_camera_lidar;

@@ -23,10 +23,6 @@ Eigen::Isometry3d startNear(const Eigen::Isometry3d& truth) {
   return start;
 }
 
-std::vector<EdgeGroup> edgeGroups(const LidarEdges& e) {
-  return {{&e.depth, FeatureKind::DepthEdge}, {&e.intensity, FeatureKind::IntensityLine}};
-}
-
 TEST(Refinement, ConvergesFromOneDegreeAndFiveCentimetres) {
   sim::SimulationOptions o;
   o.seed = 31;
@@ -36,7 +32,7 @@ TEST(Refinement, ConvergesFromOneDegreeAndFiveCentimetres) {
   const sim::SimulatedCase c = sim::simulate(o);
   const LidarEdges edges = extractLidarEdges(c.clouds.front());
   const EdgePyramid pyramid(c.image, *c.camera);
-  const OptimisationResult r = refineWithEdges(edgeGroups(edges), {}, pyramid, startNear(c.T_camera_lidar), {});
+  const OptimisationResult r = refineWithEdges(edges.groups(), {}, pyramid, startNear(c.T_camera_lidar), {});
   const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * c.T_camera_lidar.rotation().transpose());
   const double translation_error = (r.T_camera_lidar.translation() - c.T_camera_lidar.translation()).norm();
   std::printf("from 1 deg / 5.2 cm: %.3f deg, %.1f cm, %zu features\n", rotation_error, 100 * translation_error,
@@ -61,7 +57,7 @@ TEST(Refinement, TwoScenesOfOneRigRefineTogether) {
   const sim::SimulatedCase b = sim::simulate(o);
   const LidarEdges edges_a = extractLidarEdges(a.clouds.front()), edges_b = extractLidarEdges(b.clouds.front());
   const EdgePyramid pyramid_a(a.image, *a.camera), pyramid_b(b.image, *b.camera);
-  const OptimisationResult r = refineWithEdges({{edgeGroups(edges_a), &pyramid_a}, {edgeGroups(edges_b), &pyramid_b}},
+  const OptimisationResult r = refineWithEdges({{edges_a.groups(), &pyramid_a}, {edges_b.groups(), &pyramid_b}},
                                                {}, startNear(a.T_camera_lidar), {});
   const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * a.T_camera_lidar.rotation().transpose());
   const double translation_error = (r.T_camera_lidar.translation() - a.T_camera_lidar.translation()).norm();

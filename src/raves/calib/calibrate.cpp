@@ -94,6 +94,7 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
     const PairEvidence& e =
         *evidence.emplace_back(std::make_unique<PairEvidence>(std::move(clouds[i]), *pairs[i].image, camera));
     result.feature_counts["lidar_depth_edge_points"] += int(e.edges_by_kind.depth.size());
+    result.feature_counts["lidar_ring_edge_points"] += int(e.edges_by_kind.ring.size());
     result.feature_counts["lidar_intensity_edge_points"] += int(e.edges_by_kind.intensity.size());
     result.feature_counts["image_edge_pixels"] += int(e.pyramid.finest().edges.pixels.size());
     if (e.lidar_edges.size() < 50)

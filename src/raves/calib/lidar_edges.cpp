@@ -38,9 +38,17 @@ void append(EdgeCloud& out, const std::vector<EdgePoint3D>& edges) {
 
 EdgeCloud LidarEdges::all() const {
   EdgeCloud out = depth;
-  out.points.insert(out.points.end(), intensity.points.begin(), intensity.points.end());
-  out.directions.insert(out.directions.end(), intensity.directions.begin(), intensity.directions.end());
+  for (const EdgeCloud* more : {&ring, &intensity}) {
+    out.points.insert(out.points.end(), more->points.begin(), more->points.end());
+    out.directions.insert(out.directions.end(), more->directions.begin(), more->directions.end());
+  }
   return out;
+}
+
+EdgeCloud LidarEdges::scoring() const { return ring.size() > 0 ? ring : all(); }
+
+std::vector<EdgeGroup> LidarEdges::groups() const {
+  return {{&depth, FeatureKind::DepthEdge}, {&ring, FeatureKind::DepthEdge}, {&intensity, FeatureKind::IntensityLine}};
 }
 
 LidarEdges extractLidarEdges(const PointCloud& cloud) {
@@ -52,7 +60,7 @@ LidarEdges extractLidarEdges(const PointCloud& cloud) {
   if (!spinning) depth.voxel_sizes = {0.5f, 1.0f};
   append(edges.depth, extractDepthEdges(cloud, depth));
   // A single spinning sweep renders as stripes of rings, whose edges are scan lines, not texture.
-  if (spinning) append(edges.depth, extractRingEdges(cloud).edges);
+  if (spinning) append(edges.ring, extractRingEdges(cloud).edges);
   else append(edges.intensity, extractIntensityEdges(cloud));
   return edges;
 }

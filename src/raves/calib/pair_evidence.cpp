@@ -20,13 +20,10 @@ std::pair<EdgeCloud, EdgeCloud> splitByStructure(const EdgeCloud& edges) {
 
 std::pair<LidarEdges, LidarEdges> splitByStructure(const LidarEdges& edges) {
   auto [fit_depth, held_out_depth] = splitByStructure(edges.depth);
+  auto [fit_ring, held_out_ring] = splitByStructure(edges.ring);
   auto [fit_intensity, held_out_intensity] = splitByStructure(edges.intensity);
-  return {LidarEdges{std::move(fit_depth), std::move(fit_intensity)},
-          LidarEdges{std::move(held_out_depth), std::move(held_out_intensity)}};
-}
-
-PairEdges edgesOf(const LidarEdges& edges, const EdgePyramid& pyramid) {
-  return {{{&edges.depth, FeatureKind::DepthEdge}, {&edges.intensity, FeatureKind::IntensityLine}}, &pyramid};
+  return {LidarEdges{std::move(fit_depth), std::move(fit_ring), std::move(fit_intensity)},
+          LidarEdges{std::move(held_out_depth), std::move(held_out_ring), std::move(held_out_intensity)}};
 }
 
 }  // namespace
@@ -47,15 +44,16 @@ PairEvidence::PairEvidence(PointCloud filtered_cloud, const ImageU8& image, cons
     : cloud(std::move(filtered_cloud)),
       edges_by_kind(extractLidarEdges(cloud)),
       lidar_edges(edges_by_kind.all()),
+      scoring_edges(edges_by_kind.scoring()),
       pyramid(image, camera),
       scorers(pyramid.finest().edges, camera),
       vanishing(vanishingDirections(vanishingSegments(image), camera)) {
   std::tie(fit, held_out) = splitByStructure(edges_by_kind);
-  held_out_sample = subsampled(held_out.all(), 3000);
-  search_sample = subsampled(lidar_edges, 1500);
+  held_out_sample = subsampled(held_out.scoring(), 3000);
+  search_sample = subsampled(scoring_edges, 1500);
 }
 
-PairEdges PairEvidence::fitEdges() const { return edgesOf(fit, pyramid); }
-PairEdges PairEvidence::allEdges() const { return edgesOf(edges_by_kind, pyramid); }
+PairEdges PairEvidence::fitEdges() const { return {fit.groups(), &pyramid}; }
+PairEdges PairEvidence::allEdges() const { return {edges_by_kind.groups(), &pyramid}; }
 
 }  // namespace raves

@@ -22,12 +22,13 @@ struct PairEvidence {
 
   PointCloud cloud;
   LidarEdges edges_by_kind;
-  EdgeCloud lidar_edges;  ///< both kinds
+  EdgeCloud lidar_edges;    ///< every kind
+  EdgeCloud scoring_edges;  ///< what judges an alignment (LidarEdges::scoring)
   EdgePyramid pyramid;
   SearchScorers scorers;
   std::vector<LineDirection> vanishing;
   LidarEdges fit, held_out;  ///< the halves
-  EdgeCloud held_out_sample, search_sample;
+  EdgeCloud held_out_sample, search_sample;  ///< of the scoring edges
 
   /// The fit halves, and every edge, for the refinement.
   PairEdges fitEdges() const;
