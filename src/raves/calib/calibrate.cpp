@@ -270,10 +270,10 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   }
   int loosest_axis = 0;
   if (slides.maxCoeff(&loosest_axis) > kMaxSlideM) {
-    char reason[200];
+    char reason[300];
     std::snprintf(reason, sizeof reason,
                   "the translation is not determined: the camera centre can move %.0f cm along its %c axis with "
-                  "about the same alignment",
+                  "about the same alignment; more scenes (--pair) or a local map (--local-map) would pin it",
                   100 * slides[loosest_axis], "xyz"[loosest_axis]);
     return failed(result, reason);
   }
