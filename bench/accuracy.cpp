@@ -3,11 +3,13 @@
 // Per case: rotation and translation error against the ground truth and the checkerboard NRE where a board is
 // in view (both by `raves-calib evaluate`), wall time and peak memory of calibrate; then a summary.
 // Usage: accuracy [--cases FILE] [--data DIR] [--short] [--no-real] [--ablation] [--guess DEG METRES]
-//                 [--guess-no-translation DEG] [--work DIR]
+//                 [--guess-no-translation DEG] [--image-sweep] [--work DIR]
 //   --short     the first 2 simulated cases and the first real pair (for CI)
 //   --ablation  every case twice, with and without the feature-distribution weights (the paper's ablation)
 //   --guess     calibrate from an initial guess: the ground truth turned DEG about a random axis and moved METRES
 //   --guess-no-translation  the ground truth turned DEG about a random axis, with its translation set to zero
+//   --image-sweep  sequences (frames=N in the case file) are calibrated on the sweep taken with the image alone,
+//                  not on their local map
 #include <unistd.h>
 
 #include <algorithm>
@@ -55,7 +57,7 @@ std::string token(const std::vector<std::string>& words, const std::string& key,
 }
 
 // Simulates one case-file line into `dir`; nothing when the simulator fails.
-std::optional<Case> simulatedCase(const std::string& line, const fs::path& dir) {
+std::optional<Case> simulatedCase(const std::string& line, const fs::path& dir, bool image_sweep_only) {
   std::istringstream in(line);
   std::vector<std::string> words;
   for (std::string w; in >> w;) words.push_back(w);
@@ -66,11 +68,32 @@ std::optional<Case> simulatedCase(const std::string& line, const fs::path& dir) 
                                 "--image-scale", token(words, "scale", "1"), "--integration", token(words, "integration", "0.1")};
   if (board) args.push_back("--checkerboard");
   if (std::count(words.begin(), words.end(), "random-extrinsic")) args.push_back("--random-extrinsic");
+  const int frames = std::stoi(token(words, "frames", "1"));
+  if (frames > 1)
+    args.insert(args.end(), {"--frames", std::to_string(frames), "--motion", token(words, "motion", "drive"),
+                             "--movers", token(words, "movers", "0")});
   fs::create_directories(dir);
   if (runChild(args, (dir / "simulate.log").string()).exit_code != 0) return std::nullopt;
   Case c{"sim-" + words[0] + "-" + words[1] + "-" + words[2] + "-" + words[3],
          {(dir / "cloud.pcd").string()}, (dir / "image.png").string(), (dir / "camera.yaml").string(),
          (dir / "ground_truth.json").string(), {}, {}};
+  if (frames > 1) {
+    // A sequence: its local map, or (--image-sweep) the sweep taken with the image alone.
+    auto sweep = [&](int k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "cloud_%03d.pcd", k);
+      return (dir / name).string();
+    };
+    c.clouds.clear();
+    if (image_sweep_only) {
+      c.name += "-sweep";
+      c.clouds.push_back(sweep(frames / 2));
+    } else {
+      c.name += "-map";
+      for (int k = 0; k < frames; ++k) c.clouds.push_back(sweep(k));
+      c.calibrate_extra = {"--local-map"};
+    }
+  }
   if (board) {
     const auto manifest = nlohmann::json::parse(std::ifstream(dir / "manifest.json"))["checkerboard"];
     const int cols = manifest["inner_corners"][0], rows = manifest["inner_corners"][1];
@@ -214,7 +237,7 @@ void summarise(const char* label, const std::vector<Outcome>& rows) {
 int main(int argc, char** argv) {
   fs::path cases_file = fs::path(RAVES_BENCH_DIR) / "accuracy_cases.txt", data = RAVES_SHARED_DATA_DIR;
   fs::path work = fs::temp_directory_path() / ("raves_accuracy_" + std::to_string(getpid()));
-  bool short_mode = false, real = true, ablation = false;
+  bool short_mode = false, real = true, ablation = false, image_sweep_only = false;
   std::optional<Guess> guess;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -224,6 +247,7 @@ int main(int argc, char** argv) {
     else if (a == "--short") short_mode = true;
     else if (a == "--no-real") real = false;
     else if (a == "--ablation") ablation = true;
+    else if (a == "--image-sweep") image_sweep_only = true;
     else if (a == "--guess" && i + 2 < argc) {
       guess = Guess{std::atof(argv[i + 1]), std::atof(argv[i + 2])};
       i += 2;
@@ -231,7 +255,7 @@ int main(int argc, char** argv) {
       guess = Guess{std::atof(argv[++i]), 0.0, true};
     } else {
       std::fprintf(stderr, "usage: accuracy [--cases FILE] [--data DIR] [--short] [--no-real] [--ablation] [--guess DEG METRES] "
-                           "[--guess-no-translation DEG] [--work DIR]\n");
+                           "[--guess-no-translation DEG] [--image-sweep] [--work DIR]\n");
       return 2;
     }
   }
@@ -245,7 +269,7 @@ int main(int argc, char** argv) {
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
     if (short_mode && simulated == 2) break;
-    if (auto c = simulatedCase(line, work / ("sim_" + std::to_string(simulated)))) cases.push_back(*c);
+    if (auto c = simulatedCase(line, work / ("sim_" + std::to_string(simulated)), image_sweep_only)) cases.push_back(*c);
     else std::printf("simulation failed: %s\n", line.c_str());
     ++simulated;
   }
