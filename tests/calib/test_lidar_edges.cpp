@@ -37,6 +37,18 @@ TEST(LidarEdges, SpinningSweepsAreJudgedByTheirRingEdgesAlone) {
   EXPECT_EQ(edges.groups().size(), 3u);
 }
 
+// Two sweeps merged (a static rig's accumulation: every ring sampled twice at the same azimuths) are a dense
+// cloud, not a scan: no ring edges, and intensity edges as for any accumulation.
+TEST(LidarEdges, MergedSweepsHaveNoRingEdges) {
+  const sim::SimulatedCase c = simulated(sim::LidarKind::Hdl64);
+  PointCloud merged = c.clouds.front();
+  merged.append(c.clouds.front());
+  const LidarEdges edges = extractLidarEdges(merged);
+  EXPECT_EQ(edges.ring.size(), 0u);
+  EXPECT_GT(edges.intensity.size(), 0u);
+  EXPECT_EQ(edges.scoring().size(), edges.all().size());
+}
+
 TEST(LidarEdges, SolidStateCloudsAreJudgedByEveryEdge) {
   const sim::SimulatedCase c = simulated(sim::LidarKind::LivoxAvia);
   const LidarEdges edges = extractLidarEdges(c.clouds.front());

@@ -16,8 +16,9 @@ struct LidarEdges {
   /// Every kind in one cloud.
   EdgeCloud all() const;
   /// The edges that judge an alignment: on a spinning sweep its ring edges alone, else all. Plane intersections
-  /// fitted to the few rings of a sparse sweep lie where no image edge is: on 21 real sweeps (KITTI, nuScenes,
-  /// LCE-Calib) their alignment score peaked decimetres from the true camera centre, the ring edges' at it.
+  /// fitted to the few rings of a sparse sweep mislead the score: profiled along the optical axis on six real
+  /// sweeps (KITTI, nuScenes, OpenCalib, LCE-Calib), theirs peaked 30-60 cm from the true camera centre on five,
+  /// the ring edges' within 10 cm of it on five.
   EdgeCloud scoring() const;
   /// The refinement's groups: depth and ring edges as depth-edge factors, intensity edges as line factors.
   std::vector<EdgeGroup> groups() const;
