@@ -18,7 +18,9 @@ class GrowingMap {
     const Eigen::Isometry3f T = T_map_points.cast<float>();
     for (const Eigen::Vector3f& local : points) {
       const Eigen::Vector3f p = T * local;
-      auto& cell = cells_[voxelKey(p, voxel_)];
+      // Eigen vectors are not zeroed by default construction: a new cell must start from an explicit zero (it
+      // summed whatever the allocator left there, so maps differed from run to run).
+      auto& cell = cells_.try_emplace(voxelKey(p, voxel_), Eigen::Vector3d::Zero(), 0).first->second;
       cell.first += p.cast<double>();
       ++cell.second;
     }
