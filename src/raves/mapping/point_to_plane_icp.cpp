@@ -26,7 +26,7 @@ NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const Plan
                           float max_distance, double scale) {
   const Eigen::Isometry3f Tf = T.cast<float>();
   // Deterministic: the same sums in the same order however the threads are scheduled, so a map does not depend
-  // on the machine's load (a 10-sweep drive's worst sweep varied by 0.003 deg between runs).
+  // on the machine's load.
   return tbb::parallel_deterministic_reduce(
       tbb::blocked_range<std::size_t>(0, source.size(), 1024), NormalEquations{},
       [&](const tbb::blocked_range<std::size_t>& r, NormalEquations acc) {
