@@ -85,8 +85,8 @@ TEST(LocalMap, ShortSimulatedWalk) {
   ASSERT_EQ(map.trajectory.size(), 4u);
   EXPECT_TRUE(map.trajectory[2].T_map_lidar.isApprox(Eigen::Isometry3d::Identity()));
   const PoseErrors e = sweepErrors(map, c);
-  // Measured 2.2-3.2 cm and 0.41-0.52 deg over runs: four sweeps of a swaying walk indoors fall well short of
-  // the 10-sweep drives (tests/mapping_slow); an open issue.
+  // Measured 3.8 cm and 0.34 deg: four sweeps of a swaying walk indoors fall well short of the 10-sweep drives
+  // (tests/mapping_slow); an open issue.
   EXPECT_LT(e.maxTranslation(), 0.05);
   EXPECT_LT(e.maxRotation(), 1.0);
   EXPECT_FALSE(map.cloud.hasTime());

@@ -54,8 +54,8 @@ INSTANTIATE_TEST_SUITE_P(Lidars, TenSweepDrive, ::testing::Values(sim::LidarKind
 TEST(TenSweepDrive, SparseVlp16WithinThreeCentimetresAndAQuarterDegree) {
   const sim::SimulatedCase c = drive(sim::LidarKind::Vlp16, 101);
   const PoseErrors e = midSweepErrors(buildLocalMap(c.clouds), c);
-  // Measured 0.7-2.3 cm and 0.16 deg: sixteen rings pin pitch and height less well than the denser units
-  // (short of the 2 cm / 0.1 deg target; open).
+  // Measured 1.26 cm and 0.153 deg: sixteen rings pin pitch less well than the denser units (short of the
+  // 0.1 deg target; open).
   EXPECT_LT(e.maxTranslation(), 0.03);
   EXPECT_LT(e.maxRotation(), 0.25);
 }
