@@ -1,11 +1,10 @@
 // The LiDAR edges by kind, and which of them judge an alignment: ring edges on spinning sweeps only.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "raves/calib/edge_pyramid.hpp"
-#include "raves/calib/first_estimate.hpp"
 #include "raves/calib/lidar_edges.hpp"
 #include "raves/calib/pair_evidence.hpp"
 #include "raves/io/camera_io.hpp"

@@ -44,13 +44,12 @@ PairEvidence::PairEvidence(PointCloud filtered_cloud, const ImageU8& image, cons
     : cloud(std::move(filtered_cloud)),
       edges_by_kind(extractLidarEdges(cloud)),
       lidar_edges(edges_by_kind.all()),
-      scoring_edges(edges_by_kind.scoring()),
       pyramid(image, camera),
       scorers(pyramid.finest().edges, camera),
       vanishing(vanishingDirections(vanishingSegments(image), camera)) {
   std::tie(fit, held_out) = splitByStructure(edges_by_kind);
   held_out_sample = subsampled(held_out.scoring(), 3000);
-  search_sample = subsampled(scoring_edges, 1500);
+  search_sample = subsampled(edges_by_kind.scoring(), 1500);
 }
 
 PairEdges PairEvidence::fitEdges() const { return {fit.groups(), &pyramid}; }

@@ -22,13 +22,12 @@ struct PairEvidence {
 
   PointCloud cloud;
   LidarEdges edges_by_kind;
-  EdgeCloud lidar_edges;    ///< every kind
-  EdgeCloud scoring_edges;  ///< what judges an alignment (LidarEdges::scoring)
+  EdgeCloud lidar_edges;  ///< every kind
   EdgePyramid pyramid;
   SearchScorers scorers;
   std::vector<LineDirection> vanishing;
   LidarEdges fit, held_out;  ///< the halves
-  EdgeCloud held_out_sample, search_sample;  ///< of the scoring edges
+  EdgeCloud held_out_sample, search_sample;  ///< of the edges that judge an alignment (LidarEdges::scoring)
 
   /// The fit halves, and every edge, for the refinement.
   PairEdges fitEdges() const;
