@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -47,7 +48,12 @@ struct Outcome {
   bool ran = false, reported_ok = false;
   double rotation_deg = -1, translation_m = -1, seconds = 0, peak_mb = 0;
   std::optional<double> nre_px;
-  bool success() const { return ran && rotation_deg >= 0 && rotation_deg < 1.0 && translation_m < 0.10; }
+  /// The reported standard deviation of the rotation angle and of the translation (root sum of the per-axis ones).
+  std::optional<double> sd_deg, sd_m;
+  bool real = false;  ///< real pairs are judged as the issue's real-data floors are: < 2 deg and < 20 cm
+  bool success() const {
+    return ran && rotation_deg >= 0 && rotation_deg < (real ? 2.0 : 1.0) && translation_m < (real ? 0.20 : 0.10);
+  }
 };
 
 std::string token(const std::vector<std::string>& words, const std::string& key, const std::string& fallback) {
@@ -164,6 +170,7 @@ std::string writeGuess(const Case& c, const Guess& guess, unsigned seed, const f
 Outcome runCase(const Case& c, const fs::path& dir, bool weights, const std::optional<std::string>& initial) {
   Outcome o;
   o.name = c.name + (weights ? "" : " (no weights)");
+  o.real = c.name.rfind("sim-", 0) != 0;
   const fs::path out = dir / (weights ? "calibration" : "calibration_unweighted");
   std::vector<std::string> args{raves::bench::cliPath(), "--quiet", "calibrate"};
   for (const auto& cloud : c.clouds) args.insert(args.end(), {"--cloud", cloud});
@@ -177,6 +184,12 @@ Outcome runCase(const Case& c, const fs::path& dir, bool weights, const std::opt
   if (!fs::exists(out / "calibration.json")) return o;
   o.ran = true;
   o.reported_ok = run.exit_code == 0;
+  const auto calibration = nlohmann::json::parse(std::ifstream(out / "calibration.json"));
+  if (calibration.contains("uncertainty")) {
+    auto rootSumSquare = [](const nlohmann::json& v) { return std::hypot(double(v[0]), double(v[1]), double(v[2])); };
+    o.sd_deg = rootSumSquare(calibration["uncertainty"]["std_rotation_deg"]);
+    o.sd_m = rootSumSquare(calibration["uncertainty"]["std_translation_m"]);
+  }
 
   std::vector<std::string> eval{raves::bench::cliPath(), "--quiet", "evaluate", "--extrinsic",
                                 (out / "calibration.json").string(), "--ground-truth", c.ground_truth, "--json",
@@ -197,10 +210,12 @@ Outcome runCase(const Case& c, const fs::path& dir, bool weights, const std::opt
 }
 
 void printRow(const Outcome& o) {
-  char nre[16] = "-";
+  char nre[16] = "-", sd_deg[16] = "-", sd_cm[16] = "-";
   if (o.nre_px) std::snprintf(nre, sizeof nre, "%.2f", *o.nre_px);
-  std::printf("%-46s %8.3f %9.2f %7s %7.1f %8.0f  %s\n", o.name.c_str(), o.rotation_deg, 100 * o.translation_m, nre,
-              o.seconds, o.peak_mb,
+  if (o.sd_deg) std::snprintf(sd_deg, sizeof sd_deg, "%.3f", *o.sd_deg);
+  if (o.sd_m) std::snprintf(sd_cm, sizeof sd_cm, "%.1f", 100 * *o.sd_m);
+  std::printf("%-46s %8.3f %9.2f %7s %7s %7s %7.1f %8.0f  %s\n", o.name.c_str(), o.rotation_deg, 100 * o.translation_m,
+              sd_deg, sd_cm, nre, o.seconds, o.peak_mb,
               !o.ran ? "no result" : o.success() ? (o.reported_ok ? "ok" : "ok (reported failed)")
                                                   : (o.reported_ok ? "WRONG (reported ok)" : "failed (reported)"));
   std::fflush(stdout);
@@ -223,12 +238,20 @@ void summarise(const char* label, const std::vector<Outcome>& rows) {
     time.push_back(o.seconds);
     mem.push_back(o.peak_mb);
   }
-  std::printf("%s: success %d/%zu (%.0f%%; < 1 deg and < 10 cm)", label, success, rows.size(),
+  std::printf("%s: success %d/%zu (%.0f%%)", label, success, rows.size(),
               100.0 * success / rows.size());
   if (!rot.empty())
     std::printf(", median %.3f deg / %.1f cm, worst %.2f deg / %.1f cm", median(rot), 100 * median(trans),
                 *std::max_element(rot.begin(), rot.end()), 100 * *std::max_element(trans.begin(), trans.end()));
   if (!nre.empty()) std::printf(", median NRE %.2f px", median(nre));
+  // An honest uncertainty puts the error within three reported standard deviations.
+  int with_sd = 0, covered = 0;
+  for (const auto& o : rows) {
+    if (!o.sd_deg || o.rotation_deg < 0) continue;
+    ++with_sd;
+    covered += o.rotation_deg <= 3 * *o.sd_deg && o.translation_m <= 3 * *o.sd_m;
+  }
+  if (with_sd) std::printf(", error within 3 reported sd %d/%d", covered, with_sd);
   std::printf(", median time %.1f s, peak memory %.0f MB\n", median(time), *std::max_element(mem.begin(), mem.end()));
 }
 
@@ -282,7 +305,8 @@ int main(int argc, char** argv) {
 
   if (guess && guess->zero_translation) std::printf("initial guess: ground truth %.1f deg off, translation 0\n", guess->degrees);
   else if (guess) std::printf("initial guess: ground truth %.1f deg and %.2f m off\n", guess->degrees, guess->metres);
-  std::printf("%-46s %8s %9s %7s %7s %8s  %s\n", "case", "rot_deg", "trans_cm", "nre_px", "time_s", "peak_MB",
+  std::printf("%-46s %8s %9s %7s %7s %7s %7s %8s  %s\n", "case", "rot_deg", "trans_cm", "sd_deg", "sd_cm", "nre_px",
+              "time_s", "peak_MB",
               "status");
   std::vector<Outcome> weighted, unweighted, sim_rows, real_rows;
   for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -293,13 +317,13 @@ int main(int argc, char** argv) {
     const Outcome o = runCase(cases[k], dir, true, initial);
     printRow(o);
     weighted.push_back(o);
-    (cases[k].name.rfind("sim-", 0) == 0 ? sim_rows : real_rows).push_back(o);
+    (o.real ? real_rows : sim_rows).push_back(o);
     if (ablation) {
       unweighted.push_back(runCase(cases[k], dir, false, initial));
       printRow(unweighted.back());
     }
   }
-  std::printf("\n");
+  std::printf("\nsuccess: simulated < 1 deg and < 10 cm, real < 2 deg and < 20 cm\n");
   summarise("simulated", sim_rows);
   summarise("real", real_rows);
   summarise("all", weighted);
