@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "raves/calib/feature_type_spread.hpp"
 #include "raves/calib/matched_evidence.hpp"
 #include "raves/calib/pair_evidence.hpp"
 #include "raves/calib/translation_profile.hpp"
@@ -202,6 +203,7 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   const double disagreement_deg =
       rotationAngleDeg(check.T_camera_lidar.rotation() * best.refined.T_camera_lidar.rotation().transpose());
   const double disagreement_m = (check.T_camera_lidar.translation() - best.refined.T_camera_lidar.translation()).norm();
+  clock.lap("refine");
   result.statistics["restart_disagreement_deg"] = disagreement_deg;
   result.statistics["restart_disagreement_m"] = disagreement_m;
   result.T_camera_lidar = best.refined.T_camera_lidar;
@@ -230,16 +232,24 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   for (const FeatureKind kind : best.refined.kinds) ++result.feature_counts[featureKindName(kind)];
 
   // 5. Uncertainty and warnings.
-  // The Hessian's translation deviations are widened to what the alignment itself can tell apart.
+  // The Hessian's deviations are widened to what the alignment itself can tell apart (translation) and to how
+  // far the feature types disagree (both).
   const Eigen::Vector3d slides = indistinguishableShifts(held_out_fine, best.refined.T_camera_lidar);
+  const Vector6d spread = featureTypeSpread(all_edges, best.refined.T_camera_lidar, refine);
   Vector6d widen = Vector6d::Ones();
+  for (int k = 0; k < 6; ++k) {
+    const double sd = std::sqrt(std::max(best.refined.covariance(k, k), 1e-12));
+    const double floor = k < 3 ? spread[k] : std::max(spread[k], slides[k - 3]);
+    widen[k] = std::max(1.0, floor / sd);
+  }
   for (int k = 0; k < 3; ++k) {
-    const double sd = std::sqrt(std::max(best.refined.covariance(3 + k, 3 + k), 1e-12));
-    widen[3 + k] = std::max(1.0, slides[k] / sd);
     result.statistics[std::string("translation_slide_") + "xyz"[k] + "_m"] = slides[k];
+    result.statistics[std::string("feature_type_spread_r") + "xyz"[k] + "_deg"] = spread[k] * kRadToDeg;
+    result.statistics[std::string("feature_type_spread_t") + "xyz"[k] + "_m"] = spread[3 + k];
   }
   result.covariance = widen.asDiagonal() * best.refined.covariance * widen.asDiagonal();
   result.warnings = weakDirectionWarnings(*result.covariance);
+  clock.lap("uncertainty");
   if (diagnostics) {
     diagnostics->T_initial = (candidates.empty() ? matched_candidates : candidates).front().T_camera_lidar;
     diagnostics->feature_pixels.clear();
@@ -258,6 +268,9 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   // settled at 0.035-0.040 on seeds 7200-7211 and 7300-7305, one of them passing every other check.
   constexpr double kMinScore = 0.042, kMinMargin = 2.0, kMaxRestartDeg = 0.5, kMaxRestartM = 0.03;
   constexpr double kMaxSlideM = 0.1;  // success means within 10 cm
+  // Feature types refined alone from right answers on 18 simulated dense scenes ended within 0.33 deg of them;
+  // on the real LCE-Calib sweeps, where the result was 1.3-2.7 deg off, 0.3-1.0 deg away.
+  constexpr double kMaxSpreadDeg = 0.5, kMaxSpreadM = 0.1;
   if (best.score_per_visible < kMinScore)
     return failed(result, "no candidate aligns the LiDAR edges with the image edges (best alignment " +
                               std::to_string(best.score_per_visible) + " per visible edge point)");
@@ -275,6 +288,14 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
                   "the translation is not determined: the camera centre can move %.0f cm along its %c axis with "
                   "about the same alignment; more scenes (--pair) or a local map (--local-map) would pin it",
                   100 * slides[loosest_axis], "xyz"[loosest_axis]);
+    return failed(result, reason);
+  }
+  const double spread_deg = spread.head<3>().norm() * kRadToDeg, spread_m = spread.tail<3>().norm();
+  if (spread_deg > kMaxSpreadDeg || spread_m > kMaxSpreadM) {
+    char reason[240];
+    std::snprintf(reason, sizeof reason,
+                  "the feature types disagree: refined on one type alone the pose moves %.2f deg and %.1f cm",
+                  spread_deg, 100 * spread_m);
     return failed(result, reason);
   }
   if (runner_up > 0 && best.score < kMinMargin * runner_up)

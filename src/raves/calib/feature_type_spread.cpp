@@ -1,0 +1,32 @@
+#include "raves/calib/feature_type_spread.hpp"
+
+#include <algorithm>
+
+namespace raves {
+
+Vector6d featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Isometry3d& T,
+                           const EdgeRefinementOptions& refinement, const FeatureTypeSpreadOptions& options) {
+  EdgeRefinementOptions alone = refinement;
+  alone.start_level = 0;  // the result is already in the basin; coarse levels would add their own bias
+  std::size_t group_count = 0;
+  for (const auto& p : pairs) group_count = std::max(group_count, p.groups.size());
+  Vector6d spread = Vector6d::Zero();
+  int refined_types = 0;
+  for (std::size_t g = 0; g < group_count; ++g) {
+    std::vector<PairEdges> one_type;
+    for (const auto& p : pairs)
+      if (g < p.groups.size() && p.groups[g].edges->size() > 0) one_type.push_back({{p.groups[g]}, p.pyramid});
+    if (one_type.empty()) continue;
+    const OptimisationResult r = refineWithEdges(one_type, {}, T, alone);
+    if (r.active < options.min_active_factors) continue;
+    ++refined_types;
+    const Eigen::Vector3d rotation = logSO3(r.T_camera_lidar.rotation() * T.rotation().transpose());
+    const Eigen::Vector3d translation = r.T_camera_lidar.translation() - T.translation();
+    Vector6d difference;
+    difference << rotation, translation;
+    spread = spread.cwiseMax(difference.cwiseAbs());
+  }
+  return refined_types >= 2 ? spread : Vector6d::Zero();
+}
+
+}  // namespace raves
