@@ -59,3 +59,33 @@ TEST(Calibrate, SimulatedStreetRotationFromARoughGuessAndAnHonestStatus) {
     EXPECT_LT(translation_error, 0.10);
   }
 }
+
+TEST(Calibrate, AWideImageIsCalibratedAtTheWorkingWidthAndReportedInItsOwnPixels) {
+  sim::SimulationOptions o;
+  o.seed = 7;
+  o.scene = sim::SceneKind::Outdoor;
+  o.integration_s = 2.0;
+  const sim::SimulatedCase c = sim::simulate(o);
+  CalibrationOptions options;
+  Eigen::Isometry3d guess = c.T_camera_lidar;
+  guess.linear() = expSO3(Eigen::Vector3d(1, -1, 0.5).normalized() * 2.0 * kDegToRad) * guess.rotation();
+  options.initial = guess;
+  options.max_working_width_px = c.camera->width() / 2;
+  CalibrationDiagnostics diagnostics;
+  const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera, options, &diagnostics);
+  const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * c.T_camera_lidar.rotation().transpose());
+  std::printf("at half width: %.3f deg, %.1f cm\n", rotation_error,
+              100 * (r.T_camera_lidar.translation() - c.T_camera_lidar.translation()).norm());
+  EXPECT_LT(rotation_error, 0.5);
+  EXPECT_NEAR(r.statistics.at("working_scale"), 0.5, 1e-3);
+  // The features are placed on the caller's image, not the working one (which is half as wide).
+  ASSERT_GT(diagnostics.feature_pixels.size(), 100u);
+  double max_x = 0;
+  for (const auto& p : diagnostics.feature_pixels) {
+    EXPECT_GE(p.x(), -0.5);
+    EXPECT_LE(p.x(), c.camera->width() - 0.5);
+    EXPECT_LE(p.y(), c.camera->height() - 0.5);
+    max_x = std::max(max_x, p.x());
+  }
+  EXPECT_GT(max_x, 0.6 * c.camera->width());
+}

@@ -7,12 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <opencv2/imgproc.hpp>
 
 #include "raves/calib/feature_type_spread.hpp"
 #include "raves/calib/matched_evidence.hpp"
 #include "raves/calib/pair_evidence.hpp"
 #include "raves/calib/translation_profile.hpp"
 #include "raves/calib/uncertainty.hpp"
+#include "raves/core/opencv_bridge.hpp"
 
 namespace raves {
 
@@ -58,15 +60,9 @@ std::vector<RotationCandidate> interleaved(const std::vector<std::vector<Rotatio
   }
 }
 
-}  // namespace
-
-CalibrationResult calibrate(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
-                            const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
-  return calibrate({CalibrationPair{&cloud, &image}}, camera, options, diagnostics);
-}
-
-CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const CameraModel& camera,
-                            const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
+// The pipeline on the images as given.
+CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, const CameraModel& camera,
+                                   const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
   CalibrationResult result;
   StageClock clock(result);
   auto progress = [&](const std::string& stage, double fraction) {
@@ -302,6 +298,37 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
     return failed(result, "two distinct poses align about equally well (scores " + std::to_string(best.score) +
                               " and " + std::to_string(runner_up) + "): the scene is ambiguous");
   result.ok = true;
+  return result;
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
+                            const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
+  return calibrate({CalibrationPair{&cloud, &image}}, camera, options, diagnostics);
+}
+
+CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const CameraModel& camera,
+                            const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
+  if (camera.width() <= options.max_working_width_px) return calibrateAsGiven(pairs, camera, options, diagnostics);
+  const double scale = double(options.max_working_width_px) / camera.width();
+  const std::unique_ptr<CameraModel> working_camera = camera.scaled(scale);
+  std::vector<ImageU8> working_images;
+  working_images.reserve(pairs.size());
+  for (const auto& pair : pairs) {
+    cv::Mat resized;
+    cv::resize(asMat(*pair.image), resized, cv::Size(working_camera->width(), working_camera->height()), 0, 0,
+               cv::INTER_AREA);
+    working_images.push_back(fromMat<std::uint8_t>(resized));
+  }
+  std::vector<CalibrationPair> working_pairs;
+  for (std::size_t i = 0; i < pairs.size(); ++i) working_pairs.push_back({pairs[i].cloud, &working_images[i]});
+  CalibrationResult result = calibrateAsGiven(working_pairs, *working_camera, options, diagnostics);
+  // Pixels back to the caller's image (pixel centres at integer coordinates).
+  result.statistics["working_scale"] = scale;
+  if (result.statistics.count("residual_rms_px")) result.statistics["residual_rms_px"] /= scale;
+  if (diagnostics)
+    for (auto& pixel : diagnostics->feature_pixels) pixel = (pixel.array() + 0.5) / scale - 0.5;
   return result;
 }
 

@@ -25,6 +25,9 @@ struct CalibrationOptions {
   bool distribution_weights = true;  ///< off: the paper's ablation, every feature weighs the same
   double min_range_m = 0.5;
   double max_range_m = 120.0;
+  /// Wider images are calibrated downscaled to this width (the result is metric, so unchanged in kind): beyond
+  /// it a pixel is finer than the LiDAR's points resolve, and edge detection and association cost grow with it.
+  int max_working_width_px = 2048;
   /// The matching route's matcher (its candidates join the search's, its agreeing matches become intensity
   /// point factors); null leaves the matcher-free route alone.
   std::shared_ptr<const Matcher> matcher = makeDefaultMatcher();
