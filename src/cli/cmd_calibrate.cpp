@@ -1,5 +1,6 @@
 #include <spdlog/spdlog.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_invoke.h>
 
 #include <filesystem>
 #include <fstream>
@@ -35,7 +36,7 @@ struct CalibrateArgs {
   std::string image, camera, out, initial, bin_fields;
   std::string matcher = "akaze", xfeat_model;
   bool no_distribution_weights = false, local_map = false;
-  int threads = 0, image_sweep = -1;
+  int threads = 0, image_sweep = -1, max_working_width = CalibrationOptions{}.max_working_width_px;
   double min_range = 0.5, max_range = 120.0;
   BagInputOptions bag;
 };
@@ -81,6 +82,7 @@ void writeInputs(const std::filesystem::path& path, const CalibrateArgs& args) {
   j["matcher"] = args.matcher;
   j["min_range_m"] = args.min_range;
   j["max_range_m"] = args.max_range;
+  j["max_working_width_px"] = args.max_working_width;
   std::ofstream out(path);
   if (!(out << j.dump(2) << "\n")) throw InputError(path.string(), "cannot write");
 }
@@ -90,20 +92,26 @@ void writeInputs(const std::filesystem::path& path, const CalibrateArgs& args) {
 void writeViewOutputs(const std::filesystem::path& out, std::size_t index, const View& view, const CameraModel& camera,
                       const CalibrationResult& result, const CalibrationDiagnostics& diagnostics) {
   const std::string suffix = index == 0 ? "" : "_pair" + std::to_string(index + 1);
-  writeImage(out / ("overlay_initial" + suffix + ".png"),
-             drawOverlay(view.image, view.cloud, camera, diagnostics.T_initial));
-  writeImage(out / ("overlay_refined" + suffix + ".png"),
-             drawOverlay(view.image, view.cloud, camera, result.T_camera_lidar));
-  std::vector<Eigen::Vector2d> pixels;
-  std::vector<double> totals;
-  for (std::size_t i = 0; i < diagnostics.contributions.size(); ++i)
-    if (diagnostics.feature_pairs[i] == int(index)) {
-      pixels.push_back(diagnostics.feature_pixels[i]);
-      totals.push_back(diagnostics.contributions[i].sum());
-    }
-  writeImage(out / ("contribution_heatmap" + suffix + ".png"), contributionHeatMap(view.image, pixels, totals));
-  const auto colours = colourisePoints(view.cloud, view.image, camera, result.T_camera_lidar);
-  writePly(out / ("colourised" + suffix + ".ply"), view.cloud, &colours.rgb);
+  auto overlay = [&](const char* name, const Eigen::Isometry3d& T) {
+    writeImage(out / (name + suffix + ".png"), drawOverlay(view.image, view.cloud, camera, T));
+  };
+  auto heatMap = [&] {
+    std::vector<Eigen::Vector2d> pixels;
+    std::vector<double> totals;
+    for (std::size_t i = 0; i < diagnostics.contributions.size(); ++i)
+      if (diagnostics.feature_pairs[i] == int(index)) {
+        pixels.push_back(diagnostics.feature_pixels[i]);
+        totals.push_back(diagnostics.contributions[i].sum());
+      }
+    writeImage(out / ("contribution_heatmap" + suffix + ".png"), contributionHeatMap(view.image, pixels, totals));
+  };
+  auto colouredCloud = [&] {
+    const auto colours = colourisePoints(view.cloud, view.image, camera, result.T_camera_lidar);
+    writePly(out / ("colourised" + suffix + ".ply"), view.cloud, &colours.rgb);
+  };
+  // Independent files: encoding a 24-megapixel PNG takes about a second, so they are written side by side.
+  tbb::parallel_invoke([&] { overlay("overlay_initial", diagnostics.T_initial); },
+                       [&] { overlay("overlay_refined", result.T_camera_lidar); }, heatMap, colouredCloud);
 }
 
 void run(const CalibrateArgs& args) {
@@ -138,6 +146,7 @@ void run(const CalibrateArgs& args) {
   options.distribution_weights = !args.no_distribution_weights;
   options.min_range_m = args.min_range;
   options.max_range_m = args.max_range;
+  options.max_working_width_px = args.max_working_width;
   options.matcher = matcher;
   if (!args.initial.empty()) options.initial = readExtrinsic(args.initial);
   Progress progress;
@@ -218,6 +227,11 @@ void addCalibrateCommand(CLI::App& app) {
                   "KITTI's x,y,z,intensity");
   cmd->add_option("--min-range", args->min_range, "Ignore points nearer than this (m)")->capture_default_str();
   cmd->add_option("--max-range", args->max_range, "Ignore points farther than this (m)")->capture_default_str();
+  cmd->add_option("--max-working-width", args->max_working_width,
+                  "Wider images are calibrated downscaled to this many pixels (the result and the outputs are for "
+                  "the full image); finer pixels than the LiDAR resolves only cost time")
+      ->capture_default_str()
+      ->check(CLI::Range(320, 100000));
   cmd->callback([args] { run(*args); });
 }
 
