@@ -17,6 +17,20 @@ ImageU8 noiseImage(int w, int h) {
   return image;
 }
 
+// A street of a Livox-like LiDAR, 2 s accumulated, default mounting.
+sim::SimulatedCase simulatedStreet() {
+  sim::SimulationOptions o;
+  o.seed = 7;
+  o.scene = sim::SceneKind::Outdoor;
+  o.integration_s = 2.0;
+  return sim::simulate(o);
+}
+
+Eigen::Isometry3d turnedTwoDegrees(Eigen::Isometry3d T) {
+  T.linear() = expSO3(Eigen::Vector3d(1, -1, 0.5).normalized() * 2.0 * kDegToRad) * T.rotation();
+  return T;
+}
+
 }  // namespace
 
 TEST(Calibrate, TooFewPointsIsAFailureWithAReason) {
@@ -40,15 +54,9 @@ TEST(Calibrate, AFlatFeaturelessSceneIsReportedAsFailed) {
 }
 
 TEST(Calibrate, SimulatedStreetRotationFromARoughGuessAndAnHonestStatus) {
-  sim::SimulationOptions o;
-  o.seed = 7;
-  o.scene = sim::SceneKind::Outdoor;
-  o.integration_s = 2.0;
-  const sim::SimulatedCase c = sim::simulate(o);
+  const sim::SimulatedCase c = simulatedStreet();
   CalibrationOptions options;
-  Eigen::Isometry3d guess = c.T_camera_lidar;
-  guess.linear() = expSO3(Eigen::Vector3d(1, -1, 0.5).normalized() * 2.0 * kDegToRad) * guess.rotation();
-  options.initial = guess;
+  options.initial = turnedTwoDegrees(c.T_camera_lidar);
   const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera, options);
   const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * c.T_camera_lidar.rotation().transpose());
   const double translation_error = (r.T_camera_lidar.translation() - c.T_camera_lidar.translation()).norm();
@@ -61,15 +69,9 @@ TEST(Calibrate, SimulatedStreetRotationFromARoughGuessAndAnHonestStatus) {
 }
 
 TEST(Calibrate, AWideImageIsCalibratedAtTheWorkingWidthAndReportedInItsOwnPixels) {
-  sim::SimulationOptions o;
-  o.seed = 7;
-  o.scene = sim::SceneKind::Outdoor;
-  o.integration_s = 2.0;
-  const sim::SimulatedCase c = sim::simulate(o);
+  const sim::SimulatedCase c = simulatedStreet();
   CalibrationOptions options;
-  Eigen::Isometry3d guess = c.T_camera_lidar;
-  guess.linear() = expSO3(Eigen::Vector3d(1, -1, 0.5).normalized() * 2.0 * kDegToRad) * guess.rotation();
-  options.initial = guess;
+  options.initial = turnedTwoDegrees(c.T_camera_lidar);
   options.max_working_width_px = c.camera->width() / 2;
   CalibrationDiagnostics diagnostics;
   const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera, options, &diagnostics);

@@ -1,11 +1,11 @@
 #include "raves/calib/calibrate.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <opencv2/imgproc.hpp>
 
@@ -270,30 +270,21 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   if (best.score_per_visible < kMinScore)
     return failed(result, "no candidate aligns the LiDAR edges with the image edges (best alignment " +
                               std::to_string(best.score_per_visible) + " per visible edge point)");
-  if (disagreement_deg > kMaxRestartDeg || disagreement_m > kMaxRestartM) {
-    char reason[200];
-    std::snprintf(reason, sizeof reason,
-                  "refinement does not settle: a restart 0.5 deg and 3 cm away ends %.2f deg and %.1f cm from it",
-                  disagreement_deg, 100 * disagreement_m);
-    return failed(result, reason);
-  }
+  if (disagreement_deg > kMaxRestartDeg || disagreement_m > kMaxRestartM)
+    return failed(result, fmt::format("refinement does not settle: a restart 0.5 deg and 3 cm away ends {:.2f} deg "
+                                      "and {:.1f} cm from it",
+                                      disagreement_deg, 100 * disagreement_m));
   int loosest_axis = 0;
-  if (slides.maxCoeff(&loosest_axis) > kMaxSlideM) {
-    char reason[300];
-    std::snprintf(reason, sizeof reason,
-                  "the translation is not determined: the camera centre can move %.0f cm along its %c axis with "
-                  "about the same alignment; more scenes (--pair) or a local map (--local-map) would pin it",
-                  100 * slides[loosest_axis], "xyz"[loosest_axis]);
-    return failed(result, reason);
-  }
+  if (slides.maxCoeff(&loosest_axis) > kMaxSlideM)
+    return failed(result, fmt::format("the translation is not determined: the camera centre can move {:.0f} cm along "
+                                      "its {} axis with about the same alignment; more scenes (--pair) or a local "
+                                      "map (--local-map) would pin it",
+                                      100 * slides[loosest_axis], "xyz"[loosest_axis]));
   const double spread_deg = spread.head<3>().norm() * kRadToDeg, spread_m = spread.tail<3>().norm();
-  if (spread_deg > kMaxSpreadDeg || spread_m > kMaxSpreadM) {
-    char reason[240];
-    std::snprintf(reason, sizeof reason,
-                  "the feature types disagree: refined on one type alone the pose moves %.2f deg and %.1f cm",
-                  spread_deg, 100 * spread_m);
-    return failed(result, reason);
-  }
+  if (spread_deg > kMaxSpreadDeg || spread_m > kMaxSpreadM)
+    return failed(result, fmt::format("the feature types disagree: refined on one type alone the pose moves {:.2f} "
+                                      "deg and {:.1f} cm",
+                                      spread_deg, 100 * spread_m));
   if (runner_up > 0 && best.score < kMinMargin * runner_up)
     return failed(result, "two distinct poses align about equally well (scores " + std::to_string(best.score) +
                               " and " + std::to_string(runner_up) + "): the scene is ambiguous");
