@@ -157,8 +157,11 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   const std::size_t verify_count = to_verify.size();
   EdgeRefinementOptions refine;
   refine.optimiser.distribution_weights = options.distribution_weights;
+  EdgeRefinementOptions fine_only = refine;
+  fine_only.start_level = 0;
   struct Verified {
     OptimisationResult refined;
+    const EdgeRefinementOptions* options;
     double score;
     double score_per_visible;
   };
@@ -168,23 +171,29 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     // Two more starts than the candidate itself (measured on 18 dense cases: 9 right instead of 7).
     const RotationCandidate located = searchCentreAndRotation(search_coarse, {search_middle, search_fine, search_fine},
                                                               to_verify[i], 0.5, 0.25, 2);
-    OptimisationResult r = refineWithEdges(fit_edges, {}, located.T_camera_lidar, refine);
-    // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win;
-    // judged (below) per visible point, which is comparable across scenes and mountings. Ranked on the finest
-    // maps: the middle maps' blur cannot tell decimetres of translation apart (measured: from the exact truth,
-    // a candidate 12 cm away won on them).
-    const double s = combinedScore(held_out_fine, r.T_camera_lidar);
-    const double visible = combinedVisibleFraction(held_out_middle, r.T_camera_lidar);
-    spdlog::debug("candidate {}: search score {:.4f}, held-out score {:.4f}, {} features", i, to_verify[i].score, s,
-                  r.active);
-    verified.push_back({std::move(r), s, visible > 0.02 ? s / visible : 0.0});
+    // Refined coarse to fine and at full resolution only, both verified: the coarse levels give the basin but
+    // also their own bias (from the exact truth of simulated scenes they walked 0.9-4.4 deg away on 3 of 8);
+    // with both, 10 of 18 dense cases were right instead of 9, and 8 of 21 real pairs from a guess instead of 5.
+    for (const EdgeRefinementOptions* how : {&refine, &fine_only}) {
+      OptimisationResult r = refineWithEdges(fit_edges, {}, located.T_camera_lidar, *how);
+      // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win;
+      // judged (below) per visible point, which is comparable across scenes and mountings. Ranked on the finest
+      // maps: the middle maps' blur cannot tell decimetres of translation apart (measured: from the exact truth,
+      // a candidate 12 cm away won on them).
+      const double s = combinedScore(held_out_fine, r.T_camera_lidar);
+      const double visible = combinedVisibleFraction(held_out_middle, r.T_camera_lidar);
+      spdlog::debug("candidate {}{}: search score {:.4f}, held-out score {:.4f}, {} features", i,
+                    how == &fine_only ? " (fine only)" : "", to_verify[i].score, s, r.active);
+      verified.push_back({std::move(r), how, s, visible > 0.02 ? s / visible : 0.0});
+    }
   }
   std::sort(verified.begin(), verified.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
   clock.lap("verify");
 
   Verified& best = verified.front();
-  // The final estimate uses every edge, from the verified pose; a second refinement from a start half a degree
-  // and 3 cm away must reach the same answer, or the alignment has no single optimum to trust.
+  // The final estimate uses every edge, from the verified pose, refined as that pose was; a second refinement from
+  // a start half a degree and 3 cm away (coarse to fine: at full resolution alone it would not walk that far)
+  // must reach the same answer, or the alignment has no single optimum to trust.
   const Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
   // The matches the verified pose agrees with join as intensity point factors (the paper's third feature type).
   FactorSet points;
@@ -193,7 +202,8 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
         agreeingPointFactors(matched[i].matches, camera, verified_pose, 4e-3 * camera.width(), int(i));
     points.points.insert(points.points.end(), agreeing.points.begin(), agreeing.points.end());
   }
-  best.refined = refineWithEdges(all_edges, points, verified_pose, refine);
+  best.refined = refineWithEdges(all_edges, points, verified_pose, *best.options);
+  result.statistics["verified_fine_only"] = best.options == &fine_only;
   const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
   const OptimisationResult check = refineWithEdges(all_edges, points, perturbLeft(verified_pose, nudge), refine);
   const double disagreement_deg =
