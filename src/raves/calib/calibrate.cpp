@@ -9,6 +9,7 @@
 #include <memory>
 #include <opencv2/imgproc.hpp>
 
+#include "raves/calib/centre_sweep.hpp"
 #include "raves/calib/feature_type_spread.hpp"
 #include "raves/calib/matched_evidence.hpp"
 #include "raves/calib/pair_evidence.hpp"
@@ -164,7 +165,19 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     const EdgeRefinementOptions* options;
     double score;
     double score_per_visible;
+    bool from_centre_sweep = false;
   };
+  // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win; judged
+  // (below) per visible point, which is comparable across scenes and mountings. Ranked on the finest maps: the
+  // middle maps' blur cannot tell decimetres of translation apart (measured: from the exact truth, a candidate
+  // 12 cm away won on them).
+  auto verify = [&](const Eigen::Isometry3d& start, const EdgeRefinementOptions& how) {
+    OptimisationResult r = refineWithEdges(fit_edges, {}, start, how);
+    const double s = combinedScore(held_out_fine, r.T_camera_lidar);
+    const double visible = combinedVisibleFraction(held_out_middle, r.T_camera_lidar);
+    return Verified{std::move(r), &how, s, visible > 0.02 ? s / visible : 0.0};
+  };
+  auto byScore = [](const Verified& a, const Verified& b) { return a.score > b.score; };
   std::vector<Verified> verified;
   for (std::size_t i = 0; i < verify_count; ++i) {
     progress("verify", double(i) / verify_count);
@@ -175,19 +188,21 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     // also their own bias (from the exact truth of simulated scenes they walked 0.9-4.4 deg away on 3 of 8);
     // with both, 10 of 18 dense cases were right instead of 9, and 8 of 21 real pairs from a guess instead of 5.
     for (const EdgeRefinementOptions* how : {&refine, &fine_only}) {
-      OptimisationResult r = refineWithEdges(fit_edges, {}, located.T_camera_lidar, *how);
-      // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win;
-      // judged (below) per visible point, which is comparable across scenes and mountings. Ranked on the finest
-      // maps: the middle maps' blur cannot tell decimetres of translation apart (measured: from the exact truth,
-      // a candidate 12 cm away won on them).
-      const double s = combinedScore(held_out_fine, r.T_camera_lidar);
-      const double visible = combinedVisibleFraction(held_out_middle, r.T_camera_lidar);
+      verified.push_back(verify(located.T_camera_lidar, *how));
       spdlog::debug("candidate {}{}: search score {:.4f}, held-out score {:.4f}, {} features", i,
-                    how == &fine_only ? " (fine only)" : "", to_verify[i].score, s, r.active);
-      verified.push_back({std::move(r), how, s, visible > 0.02 ? s / visible : 0.0});
+                    how == &fine_only ? " (fine only)" : "", to_verify[i].score, verified.back().score,
+                    verified.back().refined.active);
     }
   }
-  std::sort(verified.begin(), verified.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
+  std::sort(verified.begin(), verified.end(), byScore);
+  // The winner's camera centre swept, the rotation re-fitted at each: the best few are verified alike (measured
+  // on 18 dense cases: 11 right instead of 10, 9 accepted instead of 7; a room 2.3 deg off ended 0.03 deg off).
+  for (const RotationCandidate& swept :
+       sweepCentres(search_coarse, search_middle, search_fine, verified.front().refined.T_camera_lidar)) {
+    verified.push_back(verify(swept.T_camera_lidar, fine_only));
+    verified.back().from_centre_sweep = true;
+  }
+  std::stable_sort(verified.begin(), verified.end(), byScore);
   clock.lap("verify");
 
   Verified& best = verified.front();
@@ -204,6 +219,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   }
   best.refined = refineWithEdges(all_edges, points, verified_pose, *best.options);
   result.statistics["verified_fine_only"] = best.options == &fine_only;
+  result.statistics["verified_from_centre_sweep"] = best.from_centre_sweep;
   const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
   const OptimisationResult check = refineWithEdges(all_edges, points, perturbLeft(verified_pose, nudge), refine);
   const double disagreement_deg =
