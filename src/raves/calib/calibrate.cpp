@@ -196,7 +196,8 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   }
   std::sort(verified.begin(), verified.end(), byScore);
   // The winner's camera centre swept, the rotation re-fitted at each: the best few are verified alike (measured
-  // on 18 dense cases: 11 right instead of 10, 9 accepted instead of 7; a room 2.3 deg off ended 0.03 deg off).
+  // on 18 dense cases: 11 right instead of 10, 9 accepted instead of 7; a room 2.6 deg / 31 cm off ended 0.03 deg
+  // / 0.2 cm off).
   for (const RotationCandidate& swept :
        sweepCentres(search_coarse, search_middle, search_fine, verified.front().refined.T_camera_lidar)) {
     verified.push_back(verify(swept.T_camera_lidar, fine_only));
