@@ -5,18 +5,13 @@
 #include "raves/calib/centre_sweep.hpp"
 #include "raves/calib/pair_evidence.hpp"
 #include "raves/core/transform.hpp"
-#include "raves/sim/simulation.hpp"
+#include "simulated_scenes.hpp"
 
 namespace raves {
 namespace {
 
 TEST(CentreSweep, FindsTheCentreADisplacedPoseMissed) {
-  sim::SimulationOptions o;
-  o.seed = 31;
-  o.scene = sim::SceneKind::Indoor;
-  o.integration_s = 2.0;
-  o.random_extrinsic = true;
-  const sim::SimulatedCase c = sim::simulate(o);
+  const sim::SimulatedCase c = test::denseIndoorScene();
   const PairEvidence e(rangeFiltered(c.clouds.front(), 0.5, 120.0), c.image, *c.camera);
   const std::vector<ScoredEdges> coarse{{&e.search_sample, &e.scorers.coarse}},
       middle{{&e.search_sample, &e.scorers.middle}}, fine{{&e.search_sample, &e.scorers.fine}};

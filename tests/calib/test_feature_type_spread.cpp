@@ -6,24 +6,15 @@
 #include "raves/calib/feature_type_spread.hpp"
 #include "raves/calib/lidar_edges.hpp"
 #include "raves/core/transform.hpp"
-#include "raves/sim/simulation.hpp"
+#include "simulated_scenes.hpp"
 
 namespace raves {
 namespace {
 
-sim::SimulatedCase denseIndoorScene() {
-  sim::SimulationOptions o;
-  o.seed = 31;
-  o.scene = sim::SceneKind::Indoor;
-  o.integration_s = 2.0;
-  o.random_extrinsic = true;
-  return sim::simulate(o);
-}
-
 double rotationSpreadDeg(const Vector6d& spread) { return spread.head<3>().norm() * kRadToDeg; }
 
 TEST(FeatureTypeSpread, SmallWhereTheTypesAgree) {
-  const sim::SimulatedCase c = denseIndoorScene();
+  const sim::SimulatedCase c = test::denseIndoorScene();
   const LidarEdges edges = extractLidarEdges(c.clouds.front());
   ASSERT_GT(edges.depth.size(), 500u);
   ASSERT_GT(edges.intensity.size(), 500u);
@@ -35,7 +26,7 @@ TEST(FeatureTypeSpread, SmallWhereTheTypesAgree) {
 }
 
 TEST(FeatureTypeSpread, ShowsTheBiasOfOneType) {
-  const sim::SimulatedCase c = denseIndoorScene();
+  const sim::SimulatedCase c = test::denseIndoorScene();
   LidarEdges edges = extractLidarEdges(c.clouds.front());
   // The plane intersections turned 0.8 degrees about the LiDAR origin: alone they fit a pose 0.8 degrees away.
   const Eigen::Matrix3f bias = expSO3(Eigen::Vector3d(0.3, 1, -0.2).normalized() * 0.8 * kDegToRad).cast<float>();

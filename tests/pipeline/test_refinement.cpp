@@ -11,6 +11,7 @@
 #include "raves/calib/refine_edges.hpp"
 #include "raves/core/transform.hpp"
 #include "raves/sim/simulation.hpp"
+#include "simulated_scenes.hpp"
 
 namespace raves {
 namespace {
@@ -24,12 +25,7 @@ Eigen::Isometry3d startNear(const Eigen::Isometry3d& truth) {
 }
 
 TEST(Refinement, ConvergesFromOneDegreeAndFiveCentimetres) {
-  sim::SimulationOptions o;
-  o.seed = 31;
-  o.scene = sim::SceneKind::Indoor;
-  o.integration_s = 2.0;
-  o.random_extrinsic = true;
-  const sim::SimulatedCase c = sim::simulate(o);
+  const sim::SimulatedCase c = test::denseIndoorScene();
   const LidarEdges edges = extractLidarEdges(c.clouds.front());
   const EdgePyramid pyramid(c.image, *c.camera);
   const OptimisationResult r = refineWithEdges(edges.groups(), {}, pyramid, startNear(c.T_camera_lidar), {});
