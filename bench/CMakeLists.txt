@@ -1,8 +1,10 @@
 find_package(benchmark REQUIRED)
-# Runs the command line as a measured child process (accuracy and scaling tables).
-add_library(raves_bench_support STATIC support/child_process.cpp support/random_mounting_case.cpp)
+# What the programs share: the command line run as a measured child process (accuracy and scaling tables), the
+# simulated cases of the diagnosis programs, the real pairs of ../shared/data.
+add_library(raves_bench_support STATIC support/child_process.cpp support/random_mounting_case.cpp
+            support/real_pairs.cpp)
 target_include_directories(raves_bench_support PUBLIC support)
-target_link_libraries(raves_bench_support PUBLIC raves)
+target_link_libraries(raves_bench_support PUBLIC raves nlohmann_json::nlohmann_json)
 target_compile_definitions(raves_bench_support PRIVATE RAVES_CLI_PATH="$<TARGET_FILE:raves-calib>")
 
 # Google Benchmark programs (bench_*.cpp) and programs that run the command line and print tables.

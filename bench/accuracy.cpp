@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "real_pairs.hpp"
 #include "raves/core/transform.hpp"
 
 namespace fs = std::filesystem;
@@ -115,22 +116,17 @@ std::optional<Case> simulatedCase(const std::string& line, const fs::path& dir, 
 
 // Every non-cropped pair of cases.json, with its camera and ground truth written as files the CLI reads.
 std::vector<Case> realCases(const fs::path& data, const fs::path& work) {
-  std::ifstream in(data / "cases.json");
-  if (!in) return {};
-  const nlohmann::json all = nlohmann::json::parse(in);
   std::vector<Case> cases;
-  for (const auto& entry : all["cases"]) {
-    if (entry.value("cropped_with_ground_truth", false)) continue;
-    const std::string id = entry["id"];
-    const fs::path dir = work / id;
+  for (const raves::bench::RealPair& pair : raves::bench::realPairs(data)) {
+    const fs::path dir = work / pair.id;
     fs::create_directories(dir);
-    std::ofstream(dir / "camera.json") << entry["camera"].dump();
-    std::ofstream(dir / "ground_truth.json") << nlohmann::json{{"T_camera_lidar", entry["T_camera_lidar"]}}.dump();
-    Case c{id, {(data / entry["lidar"].get<std::string>()).string()}, (data / entry["image"].get<std::string>()).string(),
-           (dir / "camera.json").string(), (dir / "ground_truth.json").string(), {}, {}};
-    if (entry["lidar_format"] == "nuscenes_bin") c.calibrate_extra = {"--bin-fields", "x,y,z,intensity,ring"};
-    if (entry.contains("checkerboard")) {
-      const auto& b = entry["checkerboard"];
+    std::ofstream(dir / "camera.json") << pair.camera.dump();
+    std::ofstream(dir / "ground_truth.json") << nlohmann::json{{"T_camera_lidar", pair.T_camera_lidar}}.dump();
+    Case c{pair.id, {pair.cloud.string()}, pair.image.string(), (dir / "camera.json").string(),
+           (dir / "ground_truth.json").string(), {}, {}};
+    if (pair.lidar_format == "nuscenes_bin") c.calibrate_extra = {"--bin-fields", "x,y,z,intensity,ring"};
+    if (pair.entry.contains("checkerboard")) {
+      const auto& b = pair.entry["checkerboard"];
       c.board = {"--checkerboard",
                  std::to_string(int(b["inner_corners"][0])) + "x" + std::to_string(int(b["inner_corners"][1])) + ":" +
                      std::to_string(double(b["square_m"])),

@@ -1,0 +1,20 @@
+#include "real_pairs.hpp"
+
+#include <fstream>
+
+namespace raves::bench {
+
+std::vector<RealPair> realPairs(const std::filesystem::path& data) {
+  std::ifstream in(data / "cases.json");
+  if (!in) return {};
+  const nlohmann::json all = nlohmann::json::parse(in);
+  std::vector<RealPair> pairs;
+  for (const auto& entry : all["cases"]) {
+    if (entry.value("cropped_with_ground_truth", false)) continue;
+    pairs.push_back({entry["id"], data / entry["lidar"].get<std::string>(), data / entry["image"].get<std::string>(),
+                     entry.value("lidar_format", ""), entry["camera"], entry["T_camera_lidar"], entry});
+  }
+  return pairs;
+}
+
+}  // namespace raves::bench
