@@ -41,9 +41,9 @@ CalibrationResult failed(CalibrationResult result, std::string reason) {
   return result;
 }
 
-// Each pair's candidates in turn, best first: every pair's best, then every pair's second, ... A pose already
-// taken (the guess, which every pair proposes) is taken once.
-std::vector<RotationCandidate> interleaved(const std::vector<std::vector<RotationCandidate>>& per_pair) {
+// Each list's candidates in turn, best first: every list's best, then every list's second, ... A pose already
+// taken (the guess, which every search proposes) is taken once.
+std::vector<RotationCandidate> interleaved(const std::vector<std::vector<RotationCandidate>>& lists) {
   std::vector<RotationCandidate> all;
   auto taken = [&](const RotationCandidate& c) {
     return std::any_of(all.begin(), all.end(), [&](const RotationCandidate& a) {
@@ -52,7 +52,7 @@ std::vector<RotationCandidate> interleaved(const std::vector<std::vector<Rotatio
   };
   for (std::size_t rank = 0;; ++rank) {
     bool any_left = false;
-    for (const auto& candidates : per_pair) {
+    for (const auto& candidates : lists) {
       if (rank >= candidates.size()) continue;
       any_left = true;
       if (!taken(candidates[rank])) all.push_back(candidates[rank]);
@@ -108,12 +108,18 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   FirstEstimateOptions search;
   search.initial = options.initial;
   search.initial_radius_deg = options.initial_radius_deg;
-  std::vector<std::vector<RotationCandidate>> per_pair;
-  for (const auto& e : evidence) {
-    progress("search", double(per_pair.size()) / evidence.size());
-    per_pair.push_back(findFirstEstimates(e->lidar_edges, e->vanishing, e->scorers, search));
+  // On a spinning sweep the search runs twice, scoring its ring edges (those that judge an alignment) and every
+  // edge: plane intersections mislead on sparse VLP-16 sweeps and help on HDL-64 ones (measured from a guess on
+  // 21 real pairs: ring edges alone gave LCE-Calib 8 of 9 instead of 5 and lost KITTI 000000 and 000002).
+  std::vector<std::vector<RotationCandidate>> per_search;
+  for (std::size_t i = 0; i < evidence.size(); ++i) {
+    progress("search", double(i) / evidence.size());
+    const PairEvidence& e = *evidence[i];
+    per_search.push_back(findFirstEstimates(e.edges_by_kind.scoring(), e.vanishing, e.scorers, search));
+    if (e.edges_by_kind.ring.size() > 0)
+      per_search.push_back(findFirstEstimates(e.lidar_edges, e.vanishing, e.scorers, search));
   }
-  std::vector<RotationCandidate> candidates = interleaved(per_pair);
+  std::vector<RotationCandidate> candidates = interleaved(per_search);
   clock.lap("search");
   progress("match", 0.0);
   std::vector<MatchedEvidence> matched(pairs.size());
@@ -149,9 +155,11 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // 4. Verify: refine the best candidates in 6 DoF on one half of the edges and rank them by the alignment of
   // the other half. Refinement pulls any pose onto some edges; only a right pose also aligns edges it never saw.
   progress("verify", 0.0);
-  // The search's best six (at least two per pair) and the matching route's best two per pair, each verified on
-  // all pairs together: the route finds rotations the search ranks low.
-  const std::size_t search_count = std::min<std::size_t>(candidates.size(), std::max<std::size_t>(6, 2 * pairs.size()));
+  // The searches' best six (at least two per pair) per search of a pair, and the matching route's best two per
+  // pair, each verified on all pairs together: the route finds rotations the search ranks low.
+  const std::size_t searches_per_pair = per_search.size() / pairs.size();
+  const std::size_t search_count =
+      std::min<std::size_t>(candidates.size(), std::max<std::size_t>(6, 2 * pairs.size()) * searches_per_pair);
   std::vector<RotationCandidate> to_verify(candidates.begin(), candidates.begin() + search_count);
   to_verify.insert(to_verify.end(), matched_candidates.begin(),
                    matched_candidates.begin() + std::min(matched_candidates.size(), 2 * pairs.size()));
