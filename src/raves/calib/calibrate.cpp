@@ -110,7 +110,8 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   search.initial_radius_deg = options.initial_radius_deg;
   // On a spinning sweep the search runs twice, scoring its ring edges (those that judge an alignment) and every
   // edge: plane intersections mislead on sparse VLP-16 sweeps and help on HDL-64 ones (measured from a guess on
-  // 21 real pairs: ring edges alone gave LCE-Calib 8 of 9 instead of 5 and lost KITTI 000000 and 000002).
+  // 21 real pairs: ring edges alone gave LCE-Calib 8 of 9 instead of 5 and lost KITTI 000000 and 000002; both
+  // searches gave 10 of 21 instead of 7).
   std::vector<std::vector<RotationCandidate>> per_search;
   for (std::size_t i = 0; i < evidence.size(); ++i) {
     progress("search", double(i) / evidence.size());
