@@ -121,7 +121,7 @@ std::vector<Case> realCases(const fs::path& data, const fs::path& work) {
     const fs::path dir = work / pair.id;
     fs::create_directories(dir);
     std::ofstream(dir / "camera.json") << pair.camera.dump();
-    std::ofstream(dir / "ground_truth.json") << nlohmann::json{{"T_camera_lidar", pair.T_camera_lidar}}.dump();
+    std::ofstream(dir / "ground_truth.json") << nlohmann::json{{"T_camera_lidar", pair.entry["T_camera_lidar"]}}.dump();
     Case c{pair.id, {pair.cloud.string()}, pair.image.string(), (dir / "camera.json").string(),
            (dir / "ground_truth.json").string(), {}, {}};
     if (pair.lidar_format == "nuscenes_bin") c.calibrate_extra = {"--bin-fields", "x,y,z,intensity,ring"};

@@ -4,14 +4,12 @@
 // camera pixel under the ground truth), and how far the best candidate's rotation is from the truth.
 // Usage: accuracy_matching_route [--xfeat MODEL.onnx] [--only CASE_SUBSTRING] [--matcher NAME_SUBSTRING] [--seeds N]
 //                                 [--no-real] [--no-sim]
-#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 #include "raves/core/opencv_bridge.hpp"
@@ -22,6 +20,7 @@
 #include "raves/matching/match_route.hpp"
 #include "raves/matching/xfeat_matcher.hpp"
 #include "raves/sim/simulation.hpp"
+#include "real_pairs.hpp"
 
 using namespace raves;
 
@@ -89,29 +88,16 @@ std::vector<Case> simulatedCases(int seeds, const std::string& only) {
   return cases;
 }
 
-Eigen::Isometry3d transformFromJson(const nlohmann::json& j) {
-  Eigen::Matrix4d M;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) M(r, c) = j[r][c];
-  return fromMatrix(M);
-}
-
 /// The non-cropped single-sweep pairs of KITTI and nuScenes.
 std::vector<Case> realCases(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "cases.json");
-  if (!in) return {};
-  const nlohmann::json document = nlohmann::json::parse(in);
   std::vector<Case> cases;
-  for (const auto& c : document["cases"]) {
-    const std::string id = c["id"];
-    if (c.value("cropped_with_ground_truth", false)) continue;
-    if (id.rfind("kitti-train", 0) != 0 && id.rfind("nuscenes", 0) != 0) continue;
+  for (const bench::RealPair& pair : bench::realPairs(dir)) {
+    if (pair.id.rfind("kitti-train", 0) != 0 && pair.id.rfind("nuscenes", 0) != 0) continue;
     CloudReadOptions read;
-    if (c["lidar_format"] == "nuscenes_bin") read.bin_fields = {"x", "y", "z", "intensity", "ring"};
-    Case k{id, readPointCloud(dir / std::string(c["lidar"]), read),
-           fromMat<std::uint8_t>(cv::imread((dir / std::string(c["image"])).string(), cv::IMREAD_COLOR)),
-           cameraFromJsonText(c["camera"].dump(), id), transformFromJson(c["T_camera_lidar"])};
-    cases.push_back(std::move(k));
+    if (pair.lidar_format == "nuscenes_bin") read.bin_fields = {"x", "y", "z", "intensity", "ring"};
+    cases.push_back({pair.id, readPointCloud(pair.cloud, read),
+                     fromMat<std::uint8_t>(cv::imread(pair.image.string(), cv::IMREAD_COLOR)),
+                     cameraFromJsonText(pair.camera.dump(), pair.id), pair.T_camera_lidar});
   }
   return cases;
 }

@@ -66,9 +66,7 @@ int main(int argc, char** argv) {
     const PairEvidence evidence(rangeFiltered(readPointCloud(pair.cloud), defaults.min_range_m, defaults.max_range_m),
                                 image, *camera);
     const std::vector<ScoredEdges> held_out{{&evidence.held_out_sample, &evidence.scorers.fine}};
-    Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) truth.matrix()(r, c) = pair.T_camera_lidar[r][c];
+    const Eigen::Isometry3d& truth = pair.T_camera_lidar;
     const double at_truth = combinedScore(held_out, truth);
     std::printf("%-28s %8.4f %8.3f", pair.id.c_str(), at_truth, combinedVisibleFraction(held_out, truth));
     std::mt19937 rng(7);

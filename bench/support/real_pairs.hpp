@@ -1,6 +1,7 @@
 #pragma once
 // The real (cloud, image) pairs of ../shared/data/cases.json with their ground truth, as the diagnosis programs
 // read them: every pair except the crops, whose ground truth belongs to the uncropped image.
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,7 +14,7 @@ struct RealPair {
   std::filesystem::path cloud, image;
   std::string lidar_format;  ///< e.g. "kitti_bin", "nuscenes_bin", "pcd"
   nlohmann::json camera;     ///< the plain-JSON camera form (camera_io.hpp)
-  nlohmann::json T_camera_lidar;
+  Eigen::Isometry3d T_camera_lidar;  ///< the ground truth
   nlohmann::json entry;  ///< the whole cases.json entry (checkerboard, notes, ...)
 };
 
