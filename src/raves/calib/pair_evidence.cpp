@@ -48,7 +48,10 @@ PairEvidence::PairEvidence(PointCloud filtered_cloud, const ImageU8& image, cons
       scorers(pyramid.finest().edges, camera),
       vanishing(vanishingDirections(vanishingSegments(image), camera)) {
   std::tie(fit, held_out) = splitByStructure(edges_by_kind);
-  held_out_sample = subsampled(held_out.scoring(), 3000);
+  // The judge sees nearly every held-out edge: on HDL-64 sweeps the truth stood out of random poses by twice as
+  // many standard deviations with all their ring edges as with 1500 of them (measured on six KITTI frames), and
+  // from a 10-deg guess 11 of 21 real pairs ended right instead of 10.
+  held_out_sample = subsampled(held_out.scoring(), 20000);
   search_sample = subsampled(edges_by_kind.scoring(), 1500);
 }
 
