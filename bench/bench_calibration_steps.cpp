@@ -1,12 +1,15 @@
 // The refinement's hot paths: projecting a cloud through the camera, the correspondence search over image edge
 // pixels (EdgeIndex nearest neighbours and local line fits), and one Gauss-Newton iteration of the optimiser
-// over thousands of point-to-line factors (with the statistics optimise computes at its solution).
+// over thousands of point-to-line factors (with the statistics optimise computes at its solution); and the
+// search's and verification's: the edge-alignment score of a spinning sweep's edges at one pose.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
 
+#include "raves/calib/alignment_score.hpp"
 #include "raves/calib/optimiser.hpp"
+#include "raves/features/image_edges.hpp"
 #include "raves/features/edge_index.hpp"
 #include "raves/render/projection.hpp"
 
@@ -98,6 +101,26 @@ void BM_GaussNewtonIteration(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * factors.size());
 }
 BENCHMARK(BM_GaussNewtonIteration)->Arg(5'000)->Arg(50'000)->Unit(benchmark::kMillisecond);
+
+void BM_AlignmentScore(benchmark::State& state) {
+  // Edge points all around a spinning LiDAR (+-25 degrees of elevation, 2..60 m), most of them out of view.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> az(-3.14159f, 3.14159f), el(-0.44f, 0.44f), range(2.0f, 60.0f), unit(-1, 1);
+  EdgeCloud edges;
+  for (long i = 0; i < state.range(0); ++i) {
+    const float a = az(rng), e = el(rng), r = range(rng);
+    edges.points.emplace_back(r * std::cos(e) * std::cos(a), r * std::cos(e) * std::sin(a), r * std::sin(e));
+    edges.directions.push_back(Eigen::Vector3f(unit(rng), unit(rng), unit(rng)).normalized());
+  }
+  ImageEdges image_edges;
+  image_edges.width = camera().width();
+  image_edges.height = camera().height();
+  for (const auto& p : edgePixels(100'000)) image_edges.pixels.push_back({p, Eigen::Vector2f(0.6f, 0.8f), 1.0f});
+  const AlignmentScorer scorer(image_edges, camera(), 0.75, 2.0);
+  for (auto _ : state) benchmark::DoNotOptimize(scorer.score(edges, lidarToCamera()));
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_AlignmentScore)->Arg(20'000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

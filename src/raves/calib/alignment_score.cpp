@@ -1,5 +1,6 @@
 #include "raves/calib/alignment_score.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -33,6 +34,24 @@ double binPosition(double angle, int bins) {
   return a / std::numbers::pi * bins;
 }
 
+// The cosine of the widest angle off the optical axis at which a point images, from the bearings of the image
+// border, a degree wider for safety; -1 (everything) when some border pixel has no bearing.
+float minCosInView(const CameraModel& camera) {
+  const double w = camera.width(), h = camera.height();
+  double widest = 0.0;
+  constexpr int kSteps = 64;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double fx = k * w / kSteps - 0.5, fy = k * h / kSteps - 0.5;
+    for (const Eigen::Vector2d& px : {Eigen::Vector2d(fx, -0.5), Eigen::Vector2d(fx, h - 0.5),
+                                      Eigen::Vector2d(-0.5, fy), Eigen::Vector2d(w - 0.5, fy)}) {
+      const auto bearing = camera.unproject(px);
+      if (!bearing) return -1.0f;
+      widest = std::max(widest, std::acos(std::clamp(bearing->normalized().z(), -1.0, 1.0)));
+    }
+  }
+  return widest + kDegToRad >= std::numbers::pi ? -1.0f : float(std::cos(widest + kDegToRad));
+}
+
 }  // namespace
 
 EdgeCloud subsampled(const EdgeCloud& edges, std::size_t max_points) {
@@ -48,7 +67,7 @@ EdgeCloud subsampled(const EdgeCloud& edges, std::size_t max_points) {
 }
 
 AlignmentScorer::AlignmentScorer(const ImageEdges& edges, const CameraModel& camera, double scale, double sigma_px)
-    : camera_(camera.scaled(scale)) {
+    : camera_(camera.scaled(scale)), min_cos_in_view_(minCosInView(*camera_)) {
   const int w = camera_->width(), h = camera_->height();
   std::vector<ImageF> hits(kBins, ImageF(w, h, 1, 0.f));
   ImageF all(w, h, 1, 0.f);
@@ -78,6 +97,7 @@ double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T
   double sum = 0.0;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const Eigen::Vector3f pc = R * edges.points[i] + t;
+    if (outsideView(pc)) continue;
     const auto px = camera_->project(pc.cast<double>());
     if (!px || !camera_->inImage(*px)) continue;
     const int x = int(px->x() + 0.5), y = int(px->y() + 0.5);
@@ -121,7 +141,9 @@ double AlignmentScorer::visibleFraction(const EdgeCloud& edges, const Eigen::Iso
   if (edges.size() == 0) return 0.0;
   std::size_t visible = 0;
   for (const auto& p : edges.points) {
-    const auto px = camera_->project(T * p.cast<double>());
+    const Eigen::Vector3d pc = T * p.cast<double>();
+    if (outsideView(pc.cast<float>())) continue;
+    const auto px = camera_->project(pc);
     if (px && camera_->inImage(*px)) ++visible;
   }
   return double(visible) / double(edges.size());

@@ -42,7 +42,12 @@ class AlignmentScorer {
 
  private:
   static constexpr int kBins = 6;  // 30 degrees of line orientation each
+  /// Whether a camera-frame point lies outside the cone the image can see (tested before projecting: most of a
+  /// spinning sweep does).
+  bool outsideView(const Eigen::Vector3f& p) const { return p.z() < min_cos_in_view_ * p.norm(); }
+
   std::unique_ptr<CameraModel> camera_;
+  float min_cos_in_view_ = -1.0f;  // cosine of the widest angle off the optical axis that images
   std::vector<ImageF> oriented_;  // kBins maps, indexed by line-direction bin
   ImageF any_;                    // for points without a direction
 };

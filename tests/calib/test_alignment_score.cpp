@@ -1,0 +1,80 @@
+// The edge-alignment score on hand-made image edges: which points the image sees, and how position and
+// orientation count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "raves/calib/alignment_score.hpp"
+#include "raves/features/image_edges.hpp"
+
+namespace raves {
+namespace {
+
+constexpr double kDeg = 3.14159265358979 / 180.0;
+
+EdgeCloud cloudOf(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& direction = Eigen::Vector3f::Zero()) {
+  EdgeCloud edges;
+  edges.points = points;
+  edges.directions.assign(points.size(), direction);
+  return edges;
+}
+
+// An image whose only edge is the vertical line x = 320 (its gradient points along +x).
+ImageEdges verticalLine() {
+  ImageEdges edges;
+  edges.width = 640;
+  edges.height = 480;
+  for (int y = 0; y < 480; ++y) edges.pixels.push_back({Eigen::Vector2f(320, float(y)), Eigen::Vector2f(1, 0), 1.0f, 320, y});
+  return edges;
+}
+
+const PinholeCamera& pinhole() {
+  static const PinholeCamera camera(640, 480, 500, 500, 320, 240);
+  return camera;
+}
+
+TEST(AlignmentScore, CountsOnlyThePointsTheImageSees) {
+  const AlignmentScorer scorer(verticalLine(), pinhole(), 1.0, 2.0);
+  // In view (on the axis, 11 degrees off), behind the camera, and 79 degrees off the axis.
+  const EdgeCloud edges = cloudOf({{0, 0, 5}, {1, 0, 5}, {0, 0, -5}, {5, 0, 1}});
+  EXPECT_DOUBLE_EQ(scorer.visibleFraction(edges, Eigen::Isometry3d::Identity()), 0.5);
+}
+
+TEST(AlignmentScore, AFisheyeSeesBeyondNinetyDegreesOffItsAxis) {
+  // 135 degrees off the axis at the image corners, 95.5 at the middles of the sides.
+  const FisheyeCamera fisheye(1000, 1000, 300, 300, 500, 500);
+  ImageEdges none;
+  none.width = none.height = 1000;
+  const AlignmentScorer scorer(none, fisheye, 1.0, 2.0);
+  const double a = 100 * kDeg;
+  const Eigen::Vector3f towards_corner(float(std::sin(a) * std::cos(45 * kDeg)), float(std::sin(a) * std::sin(45 * kDeg)),
+                                       float(std::cos(a)));
+  const Eigen::Vector3f towards_side(float(std::sin(a)), 0.0f, float(std::cos(a)));
+  const EdgeCloud edges = cloudOf({5 * towards_corner, 5 * towards_side, {0, 0, -5}});
+  EXPECT_NEAR(scorer.visibleFraction(edges, Eigen::Isometry3d::Identity()), 1.0 / 3.0, 1e-12);
+}
+
+TEST(AlignmentScore, RewardsPointsOnAnEdgeOfTheirOwnOrientation) {
+  const AlignmentScorer scorer(verticalLine(), pinhole(), 1.0, 2.0);
+  const Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Vector3f> on_line, beside;
+  for (int k = -10; k <= 10; ++k) {
+    on_line.emplace_back(0.0f, 0.15f * float(k), 5.0f);  // onto x = 320
+    beside.emplace_back(1.0f, 0.15f * float(k), 5.0f);   // 100 px to the right
+  }
+  const double along = scorer.score(cloudOf(on_line, {0, 1, 0}), T);
+  const double across = scorer.score(cloudOf(on_line, {1, 0, 0}), T);
+  const double unknown = scorer.score(cloudOf(on_line), T);
+  const double away = scorer.score(cloudOf(beside, {0, 1, 0}), T);
+  EXPECT_GT(along, 0.25);
+  EXPECT_GT(unknown, 0.25);  // points without a direction score on the edges of every orientation
+  EXPECT_NEAR(across, 0.0, 0.02);
+  EXPECT_NEAR(away, 0.0, 0.02);
+  // Points out of view count zero: half the points out of view halve the score.
+  std::vector<Eigen::Vector3f> half_hidden = on_line;
+  for (const auto& p : on_line) half_hidden.push_back(-p);
+  EXPECT_NEAR(scorer.score(cloudOf(half_hidden, {0, 1, 0}), T), along / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace raves
