@@ -9,8 +9,8 @@
 
 #include "raves/calib/alignment_score.hpp"
 #include "raves/calib/optimiser.hpp"
-#include "raves/features/image_edges.hpp"
 #include "raves/features/edge_index.hpp"
+#include "raves/features/image_edges.hpp"
 #include "raves/render/projection.hpp"
 
 using namespace raves;

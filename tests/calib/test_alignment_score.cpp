@@ -5,14 +5,14 @@
 #include <cmath>
 
 #include "raves/calib/alignment_score.hpp"
+#include "raves/core/transform.hpp"
 #include "raves/features/image_edges.hpp"
 
 namespace raves {
 namespace {
 
-constexpr double kDeg = 3.14159265358979 / 180.0;
-
-EdgeCloud cloudOf(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& direction = Eigen::Vector3f::Zero()) {
+EdgeCloud cloudOf(const std::vector<Eigen::Vector3f>& points,
+                  const Eigen::Vector3f& direction = Eigen::Vector3f::Zero()) {
   EdgeCloud edges;
   edges.points = points;
   edges.directions.assign(points.size(), direction);
@@ -24,7 +24,8 @@ ImageEdges verticalLine() {
   ImageEdges edges;
   edges.width = 640;
   edges.height = 480;
-  for (int y = 0; y < 480; ++y) edges.pixels.push_back({Eigen::Vector2f(320, float(y)), Eigen::Vector2f(1, 0), 1.0f, 320, y});
+  for (int y = 0; y < 480; ++y)
+    edges.pixels.push_back({Eigen::Vector2f(320, float(y)), Eigen::Vector2f(1, 0), 1.0f, 320, y});
   return edges;
 }
 
@@ -46,8 +47,9 @@ TEST(AlignmentScore, AFisheyeSeesBeyondNinetyDegreesOffItsAxis) {
   ImageEdges none;
   none.width = none.height = 1000;
   const AlignmentScorer scorer(none, fisheye, 1.0, 2.0);
-  const double a = 100 * kDeg;
-  const Eigen::Vector3f towards_corner(float(std::sin(a) * std::cos(45 * kDeg)), float(std::sin(a) * std::sin(45 * kDeg)),
+  const double a = 100 * kDegToRad;
+  const double diagonal = 45 * kDegToRad;
+  const Eigen::Vector3f towards_corner(float(std::sin(a) * std::cos(diagonal)), float(std::sin(a) * std::sin(diagonal)),
                                        float(std::cos(a)));
   const Eigen::Vector3f towards_side(float(std::sin(a)), 0.0f, float(std::cos(a)));
   const EdgeCloud edges = cloudOf({5 * towards_corner, 5 * towards_side, {0, 0, -5}});
