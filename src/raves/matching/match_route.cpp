@@ -14,18 +14,6 @@
 namespace raves {
 namespace {
 
-ImageU8 greyOf(const ImageU8& image, const CameraModel& working) {
-  cv::Mat grey;
-  const cv::Mat src = asMat(image);
-  if (image.channels == 3) cv::cvtColor(src, grey, cv::COLOR_BGR2GRAY);
-  else if (image.channels == 4) cv::cvtColor(src, grey, cv::COLOR_BGRA2GRAY);
-  else if (image.channels == 1) grey = src;
-  else throw std::invalid_argument("runMatchRoute: the image must be grey, BGR or BGRA");
-  if (grey.cols != working.width() || grey.rows != working.height())
-    cv::resize(grey, grey, cv::Size(working.width(), working.height()), 0, 0, cv::INTER_AREA);
-  return fromMat<std::uint8_t>(grey);
-}
-
 /// The intensity rendering as the matcher sees it: 0 where there is no return, 1..255 elsewhere.
 ImageU8 lidarGrey(const LidarImage& rendered) {
   ImageU8 grey(rendered.intensity.width, rendered.intensity.height);
@@ -119,7 +107,7 @@ MatchRouteResult runMatchRoute(const PointCloud& cloud, const ImageU8& image, co
 
   const double scale = std::min(1.0, double(options.max_image_width) / camera.width());
   const auto working = camera.scaled(scale);
-  const ImageU8 grey = greyOf(image, *working);
+  const ImageU8 grey = workingGrey(image, *working);
   const MatchingViewOptions view_options{options.panorama_above_deg, options.panorama_views,
                                          options.panorama_view_fov_deg, options.max_view_size};
   const auto views = matchingViews(cloud, *working, view_options);
@@ -155,6 +143,18 @@ MatchRouteResult runMatchRoute(const PointCloud& cloud, const ImageU8& image, co
   }
   result.candidates = bestDistinct(std::move(candidates), options.duplicate_deg);
   return result;
+}
+
+ImageU8 workingGrey(const ImageU8& image, const CameraModel& working) {
+  cv::Mat grey;
+  const cv::Mat src = asMat(image);
+  if (image.channels == 3) cv::cvtColor(src, grey, cv::COLOR_BGR2GRAY);
+  else if (image.channels == 4) cv::cvtColor(src, grey, cv::COLOR_BGRA2GRAY);
+  else if (image.channels == 1) grey = src;
+  else throw std::invalid_argument("the image must be grey, BGR or BGRA");
+  if (grey.cols != working.width() || grey.rows != working.height())
+    cv::resize(grey, grey, cv::Size(working.width(), working.height()), 0, 0, cv::INTER_AREA);
+  return fromMat<std::uint8_t>(grey);
 }
 
 std::vector<MatchedCandidate> matchCandidates(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,

@@ -73,6 +73,10 @@ struct MatchRouteResult {
 MatchRouteResult runMatchRoute(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
                                const Matcher& matcher, const MatchRouteOptions& options = {});
 
+/// The camera image in grey at the size of `working` (a scaled copy of its camera). Throws std::invalid_argument
+/// for a channel count other than 1, 3 or 4.
+ImageU8 workingGrey(const ImageU8& image, const CameraModel& working);
+
 /// The candidates of runMatchRoute alone.
 std::vector<MatchedCandidate> matchCandidates(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
                                               const Matcher& matcher, const MatchRouteOptions& options = {});

@@ -1,0 +1,129 @@
+#include "raves/matching/guided_matching.hpp"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+#include "raves/core/opencv_bridge.hpp"
+#include "raves/core/transform.hpp"
+#include "raves/matching/matching_views.hpp"
+#include "raves/render/lidar_image.hpp"
+
+namespace raves {
+namespace {
+
+// Gradient magnitude after a light blur: LiDAR reflectivity and visible albedo differ in level and even in sign,
+// their edges less so.
+cv::Mat gradientMagnitude(const cv::Mat& image, double to_unit) {
+  cv::Mat blurred, gx, gy, magnitude;
+  image.convertTo(blurred, CV_32F, to_unit);
+  cv::GaussianBlur(blurred, blurred, cv::Size(), 1.5);
+  cv::Sobel(blurred, gx, CV_32F, 1, 0);
+  cv::Sobel(blurred, gy, CV_32F, 0, 1);
+  cv::magnitude(gx, gy, magnitude);
+  return magnitude;
+}
+
+struct PreparedPair {
+  const PointCloud* cloud;
+  cv::Mat camera_gradient;  // of the working-size grey image
+};
+
+// The patch of each cell with the most gradient energy, found again in the camera's gradient within `radius` of
+// where the rendering puts it; only clear, unambiguous peaks are kept.
+void matchPair(const PreparedPair& pair, int pair_index, const CameraModel& working, double to_full,
+               const Eigen::Isometry3d& T, int radius, const GuidedMatchingOptions& options,
+               std::vector<LiftedMatch>& out) {
+  LidarImageOptions render;
+  render.splat_radius = 2;
+  render.fill_holes_radius = 3;
+  const LidarImage rendered = renderLidarImage(*pair.cloud, working, T, render);
+  const cv::Mat lidar_gradient = gradientMagnitude(asMat(rendered.intensity), 1.0);
+  const int r = options.patch_radius_px, size = 2 * r + 1;
+  // Whole patches of returns only: the rendering's border is no texture.
+  cv::Mat covered;
+  cv::erode(asMat(rendered.depth) > 0, covered, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(size, size)));
+  cv::Mat energy;
+  cv::boxFilter(lidar_gradient, energy, -1, cv::Size(size, size));
+  const int margin = r + radius, cell = 2 * r;
+  const cv::Rect image_rect(0, 0, lidar_gradient.cols, lidar_gradient.rows);
+  for (int y = margin; y + margin < lidar_gradient.rows; y += cell)
+    for (int x = margin; x + margin < lidar_gradient.cols; x += cell) {
+      const cv::Rect area = cv::Rect(x - r, y - r, cell, cell) & image_rect;
+      const cv::Mat mask = covered(area);
+      if (cv::countNonZero(mask) == 0) continue;
+      cv::Point best_in_area;
+      cv::minMaxLoc(energy(area), nullptr, nullptr, nullptr, &best_in_area, mask);
+      const int px = area.x + best_in_area.x, py = area.y + best_in_area.y;
+      if (px < margin || py < margin || px + margin >= lidar_gradient.cols || py + margin >= lidar_gradient.rows)
+        continue;
+      const cv::Mat patch = lidar_gradient(cv::Rect(px - r, py - r, size, size));
+      cv::Scalar mean, deviation;
+      cv::meanStdDev(patch, mean, deviation);
+      if (deviation[0] < 1e-3) continue;
+      const cv::Mat window = pair.camera_gradient(cv::Rect(px - margin, py - margin, 2 * margin + 1, 2 * margin + 1));
+      cv::Mat correlation;
+      cv::matchTemplate(window, patch, correlation, cv::TM_CCOEFF_NORMED);
+      double best = 0.0, second = 0.0;
+      cv::Point peak;
+      cv::minMaxLoc(correlation, nullptr, &best, nullptr, &peak);
+      if (best < options.min_correlation) continue;
+      cv::circle(correlation, peak, 6, cv::Scalar(-1.0), cv::FILLED);
+      cv::minMaxLoc(correlation, nullptr, &second);
+      if (second > options.max_second_peak * best) continue;
+      const auto points = rendered.pointsAt(px, py);
+      if (points.empty()) continue;
+      const Eigen::Vector2d q_working(px - radius + peak.x, py - radius + peak.y);
+      const auto bearing = working.unproject(q_working);
+      if (!bearing) continue;
+      LiftedMatch m;
+      m.p_lidar = pair.cloud->points[points.front()].cast<double>();
+      m.q_image = (q_working.array() + 0.5) * to_full - 0.5;
+      m.bearing_camera = bearing->normalized();
+      m.point_index = points.front();
+      m.view = pair_index;
+      m.score = float(best);
+      out.push_back(m);
+    }
+}
+
+}  // namespace
+
+std::optional<GuidedPose> guidedPose(const std::vector<GuidedPair>& pairs, const CameraModel& camera,
+                                     const Eigen::Isometry3d& start, const GuidedMatchingOptions& options) {
+  const double scale = std::min(1.0, double(options.max_image_width) / camera.width());
+  const auto working = camera.scaled(scale);
+  std::vector<PreparedPair> prepared;
+  for (const GuidedPair& p : pairs)
+    prepared.push_back({p.cloud, gradientMagnitude(asMat(workingGrey(*p.image, *working)), 1.0 / 255.0)});
+
+  PoseRansacOptions pnp;
+  pnp.inlier_angle_deg = options.inlier_px * pixelAngleRad(*working) * kRadToDeg;
+  pnp.min_inliers = options.min_inliers;
+  std::optional<GuidedPose> result;
+  Eigen::Isometry3d T = start;
+  for (const int radius : options.search_radii_px) {
+    std::vector<LiftedMatch> matches;
+    for (std::size_t i = 0; i < prepared.size(); ++i)
+      matchPair(prepared[i], int(i), *working, 1.0 / scale, T, radius, options, matches);
+    std::vector<BearingCorrespondence> correspondences;
+    for (const LiftedMatch& m : matches) correspondences.push_back({m.p_lidar, m.bearing_camera});
+    const auto solved = ransacPnP(correspondences, pnp);
+    if (!solved) break;
+    const Eigen::Isometry3d& next = solved->T_camera_lidar;
+    const double turn_deg = rotationAngleDeg(next.rotation() * T.rotation().transpose());
+    const double shift_m = (next.inverse().translation() - T.inverse().translation()).norm();
+    if (turn_deg > options.max_rotation_step_deg || shift_m > options.max_centre_step_m) break;
+    T = next;
+    if (!result) result.emplace();
+    result->T_camera_lidar = T;
+    result->inliers.clear();
+    for (const int i : solved->inliers) result->inliers.push_back(matches[i]);
+    ++result->rounds;
+    result->last_turn_deg = turn_deg;
+    result->last_shift_m = shift_m;
+  }
+  if (result && result->rounds < 2) return std::nullopt;
+  return result;
+}
+
+}  // namespace raves

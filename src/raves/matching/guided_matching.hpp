@@ -1,0 +1,53 @@
+#pragma once
+// Matches that follow a pose. The cloud's intensity rendered through the camera itself, from a candidate pose,
+// looks like the photo displaced by the pose's error: patches of its gradient are found again in the photo's
+// gradient by normalised cross-correlation within a small window, with no invariant descriptor to confuse
+// texture. PnP on those matches moves the pose, a rendering from there is matched in a smaller window, and so on.
+// On dense simulated scans whose verified pose was 0.5-1.6 deg and 12-50 cm off, 40-85 % of the first round's
+// matches were right (of the descriptor matcher's, 0-35 %), enough for PnP to find the translation the edges
+// leave loose.
+#include <Eigen/Geometry>
+#include <optional>
+#include <vector>
+
+#include "raves/core/camera.hpp"
+#include "raves/core/image.hpp"
+#include "raves/core/point_cloud.hpp"
+#include "raves/matching/match_route.hpp"
+
+namespace raves {
+
+struct GuidedMatchingOptions {
+  int max_image_width = 1280;  ///< matched at most this wide; the radii below are in these pixels
+  int patch_radius_px = 15;    ///< patches of 2 r + 1 pixels, one per cell of that size
+  std::vector<int> search_radii_px = {40, 30, 20, 15, 15};  ///< one round each: render, match, PnP
+  double min_correlation = 0.5;
+  double max_second_peak = 0.85;  ///< a patch matching this well (of its best) elsewhere is ambiguous
+  double inlier_px = 3.0;         ///< PnP's inlier threshold
+  int min_inliers = 10;
+  /// A round that would turn the pose farther or move the camera centre farther is rejected: its matches have
+  /// gone wrong.
+  double max_rotation_step_deg = 3.0;
+  double max_centre_step_m = 0.6;
+};
+
+/// One (cloud, image) pair of a rig; the pairs share the camera and the extrinsic.
+struct GuidedPair {
+  const PointCloud* cloud;
+  const ImageU8* image;  ///< grey, BGR or BGRA, of the camera's size
+};
+
+struct GuidedPose {
+  Eigen::Isometry3d T_camera_lidar = Eigen::Isometry3d::Identity();
+  std::vector<LiftedMatch> inliers;  ///< the last round's, pixels in the full-resolution image, `view` = pair index
+  int rounds = 0;                    ///< rounds that moved the pose
+  double last_turn_deg = 0.0, last_shift_m = 0.0;  ///< how far the last of them moved it
+};
+
+/// The pose after the rounds, or nothing unless a second round, matching the rendering from the first round's
+/// pose, confirmed it (on a semi-structured scene a single round of 11 matches moved the camera centre from 5 to
+/// 14 cm off the truth, and no second round followed it).
+std::optional<GuidedPose> guidedPose(const std::vector<GuidedPair>& pairs, const CameraModel& camera,
+                                     const Eigen::Isometry3d& start, const GuidedMatchingOptions& options = {});
+
+}  // namespace raves
