@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "raves/calib/alignment_score.hpp"
+#include "raves/calib/optimiser.hpp"
 
 namespace raves {
 
@@ -23,6 +24,13 @@ Eigen::Vector3d indistinguishableShifts(const EdgeCloud& edges, const AlignmentS
                                         const TranslationProfileOptions& options = {});
 /// The same over several pairs of one rig, by their combined score.
 Eigen::Vector3d indistinguishableShifts(const std::vector<ScoredEdges>& pairs, const Eigen::Isometry3d& T_camera_lidar,
+                                        const TranslationProfileOptions& options = {});
+
+/// The same for point matches (their factors' points): a move is indistinguishable while, with the rotation
+/// re-fitted to the points, the kept fraction of the matches within `max_px` at T stay within it. Near matches pin
+/// the centre where edges of a far or flat scene let it slide.
+Eigen::Vector3d indistinguishableShifts(const FactorSet& matches, const CameraModel& camera,
+                                        const Eigen::Isometry3d& T_camera_lidar, double max_px,
                                         const TranslationProfileOptions& options = {});
 
 }  // namespace raves
