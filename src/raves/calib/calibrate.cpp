@@ -219,15 +219,33 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // The final estimate uses every edge, from the verified pose, refined as that pose was; a second refinement from
   // a start half a degree and 3 cm away (coarse to fine: at full resolution alone it would not walk that far)
   // must reach the same answer, or the alignment has no single optimum to trust.
-  const Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
-  // The matches the verified pose agrees with join as intensity point factors (the paper's third feature type).
+  Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
+  const EdgeRefinementOptions* final_options = best.options;
+  // The matches the pose agrees with join as intensity point factors (the paper's third feature type): on dense
+  // clouds those that follow the verified pose, whose PnP also moves it, and those of the matching route.
   FactorSet points;
+  const double agreeing_px = 4e-3 * camera.width();
+  if (options.guided_matching) {
+    progress("guided matching", 0.0);
+    std::vector<GuidedPair> guided_pairs;
+    for (std::size_t i = 0; i < pairs.size(); ++i) guided_pairs.push_back({&evidence[i]->cloud, pairs[i].image});
+    if (const auto guided = guidedEvidence(guided_pairs, camera, verified_pose)) {
+      // The edges converge from within about 0.3 deg of the truth (measured on simulated dense scans): the PnP
+      // pose is there, and the coarse levels would only add their bias.
+      verified_pose = guided->T_camera_lidar;
+      final_options = &fine_only;
+      points = guided->points;
+      result.feature_counts["guided_point_matches"] = int(points.points.size());
+      result.statistics["guided_matching_rounds"] = guided->rounds;
+    }
+    clock.lap("guided matching");
+  }
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const FactorSet agreeing =
-        agreeingPointFactors(matched[i].matches, camera, verified_pose, 4e-3 * camera.width(), int(i));
+        agreeingPointFactors(matched[i].matches, camera, verified_pose, agreeing_px, int(i));
     points.points.insert(points.points.end(), agreeing.points.begin(), agreeing.points.end());
   }
-  best.refined = refineWithEdges(all_edges, points, verified_pose, *best.options);
+  best.refined = refineWithEdges(all_edges, points, verified_pose, *final_options);
   result.statistics["verified_fine_only"] = best.options == &fine_only;
   result.statistics["verified_from_centre_sweep"] = best.from_centre_sweep;
   const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
@@ -266,7 +284,10 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // 5. Uncertainty and warnings.
   // The Hessian's deviations are widened to what the alignment itself can tell apart (translation) and to how
   // far the feature types disagree (both).
-  const Eigen::Vector3d slides = indistinguishableShifts(held_out_fine, best.refined.T_camera_lidar);
+  Eigen::Vector3d slides = indistinguishableShifts(held_out_fine, best.refined.T_camera_lidar);
+  // Point matches pin the centre too: it can move no farther than both kinds of evidence allow.
+  if (!points.points.empty())
+    slides = slides.cwiseMin(indistinguishableShifts(points, camera, best.refined.T_camera_lidar, agreeing_px));
   const Vector6d spread = featureTypeSpread(all_edges, best.refined.T_camera_lidar, refine);
   Vector6d widen = Vector6d::Ones();
   for (int k = 0; k < 6; ++k) {

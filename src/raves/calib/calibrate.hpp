@@ -31,6 +31,9 @@ struct CalibrationOptions {
   /// The matching route's matcher (its candidates join the search's, its agreeing matches become intensity
   /// point factors); null leaves the matcher-free route alone.
   std::shared_ptr<const Matcher> matcher = makeDefaultMatcher();
+  /// On dense clouds, the verified pose is moved by PnP on matches that follow it (guided_matching.hpp), and
+  /// those matches join the final refinement as intensity point factors.
+  bool guided_matching = true;
   /// Reports progress of the long stages: (stage name, fraction done in [0, 1]).
   std::function<void(const std::string&, double)> progress;
 };

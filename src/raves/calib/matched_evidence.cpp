@@ -37,6 +37,18 @@ MatchedEvidence matchedEvidence(const PointCloud& cloud, const ImageU8& image, c
   return evidence;
 }
 
+std::optional<GuidedEvidence> guidedEvidence(const std::vector<GuidedPair>& pairs, const CameraModel& camera,
+                                             const Eigen::Isometry3d& T_camera_lidar) {
+  for (const GuidedPair& p : pairs)
+    if (angularDensity(*p.cloud) < kPhotoLikeDensity) return std::nullopt;
+  const auto guided = guidedPose(pairs, camera, T_camera_lidar);
+  if (!guided) return std::nullopt;
+  GuidedEvidence evidence{guided->T_camera_lidar, {}, guided->rounds};
+  for (const LiftedMatch& m : guided->inliers)
+    evidence.points.points.push_back({m.p_lidar, m.q_image, FeatureKind::IntensityPoint, m.view});
+  return evidence;
+}
+
 FactorSet agreeingPointFactors(const std::vector<LiftedMatch>& matches, const CameraModel& camera,
                                const Eigen::Isometry3d& T_camera_lidar, double max_px, int pair) {
   FactorSet factors;
