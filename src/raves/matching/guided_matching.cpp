@@ -24,9 +24,19 @@ cv::Mat gradientMagnitude(const cv::Mat& image, double to_unit) {
 }
 
 struct PreparedPair {
-  const PointCloud* cloud;
-  cv::Mat camera_gradient;  // of the working-size grey image
+  PointCloud rendered_points;            // the cloud, or its subsample
+  std::vector<std::size_t> cloud_index;  // of each rendered point in the cloud
+  cv::Mat camera_gradient;               // of the working-size grey image
 };
+
+PreparedPair prepare(const GuidedPair& pair, const CameraModel& working, std::size_t max_points) {
+  PreparedPair prepared;
+  const std::size_t n = pair.cloud->size(), kept = std::min(n, max_points);
+  for (std::size_t k = 0; k < kept; ++k) prepared.cloud_index.push_back(k * n / kept);
+  prepared.rendered_points = pair.cloud->select(prepared.cloud_index);
+  prepared.camera_gradient = gradientMagnitude(asMat(workingGrey(*pair.image, working)), 1.0 / 255.0);
+  return prepared;
+}
 
 // The patch of each cell with the most gradient energy, found again in the camera's gradient within `radius` of
 // where the rendering puts it; only clear, unambiguous peaks are kept.
@@ -36,7 +46,7 @@ void matchPair(const PreparedPair& pair, int pair_index, const CameraModel& work
   LidarImageOptions render;
   render.splat_radius = 2;
   render.fill_holes_radius = 3;
-  const LidarImage rendered = renderLidarImage(*pair.cloud, working, T, render);
+  const LidarImage rendered = renderLidarImage(pair.rendered_points, working, T, render);
   const cv::Mat lidar_gradient = gradientMagnitude(asMat(rendered.intensity), 1.0);
   const int r = options.patch_radius_px, size = 2 * r + 1;
   // Whole patches of returns only: the rendering's border is no texture.
@@ -76,10 +86,10 @@ void matchPair(const PreparedPair& pair, int pair_index, const CameraModel& work
       const auto bearing = working.unproject(q_working);
       if (!bearing) continue;
       LiftedMatch m;
-      m.p_lidar = pair.cloud->points[points.front()].cast<double>();
+      m.p_lidar = pair.rendered_points.points[points.front()].cast<double>();
       m.q_image = (q_working.array() + 0.5) * to_full - 0.5;
       m.bearing_camera = bearing->normalized();
-      m.point_index = points.front();
+      m.point_index = std::uint32_t(pair.cloud_index[points.front()]);
       m.view = pair_index;
       m.score = float(best);
       out.push_back(m);
@@ -93,8 +103,7 @@ std::optional<GuidedPose> guidedPose(const std::vector<GuidedPair>& pairs, const
   const double scale = std::min(1.0, double(options.max_image_width) / camera.width());
   const auto working = camera.scaled(scale);
   std::vector<PreparedPair> prepared;
-  for (const GuidedPair& p : pairs)
-    prepared.push_back({p.cloud, gradientMagnitude(asMat(workingGrey(*p.image, *working)), 1.0 / 255.0)});
+  for (const GuidedPair& p : pairs) prepared.push_back(prepare(p, *working, options.max_points));
 
   PoseRansacOptions pnp;
   pnp.inlier_angle_deg = options.inlier_px * pixelAngleRad(*working) * kRadToDeg;

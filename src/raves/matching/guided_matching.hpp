@@ -19,6 +19,9 @@ namespace raves {
 
 struct GuidedMatchingOptions {
   int max_image_width = 1280;  ///< matched at most this wide; the radii below are in these pixels
+  /// Larger clouds are rendered from an even subsample of this many points: a few per working pixel already
+  /// fill the rendering, and five renderings of ten million points took longer than the rest of the pipeline.
+  std::size_t max_points = 600000;
   int patch_radius_px = 15;    ///< patches of 2 r + 1 pixels, one per cell of that size
   std::vector<int> search_radii_px = {40, 30, 20, 15, 15};  ///< one round each: render, match, PnP
   double min_correlation = 0.5;
@@ -39,7 +42,8 @@ struct GuidedPair {
 
 struct GuidedPose {
   Eigen::Isometry3d T_camera_lidar = Eigen::Isometry3d::Identity();
-  std::vector<LiftedMatch> inliers;  ///< the last round's, pixels in the full-resolution image, `view` = pair index
+  /// The last round's, pixels in the full-resolution image, `view` = pair index, `point_index` into its cloud.
+  std::vector<LiftedMatch> inliers;
   int rounds = 0;                    ///< rounds that moved the pose
   double last_turn_deg = 0.0, last_shift_m = 0.0;  ///< how far the last of them moved it
 };
