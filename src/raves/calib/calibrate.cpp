@@ -216,9 +216,10 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   clock.lap("verify");
 
   Verified& best = verified.front();
-  // The final estimate uses every edge, from the verified pose, refined as that pose was; a second refinement from
-  // a start half a degree and 3 cm away (coarse to fine: at full resolution alone it would not walk that far)
-  // must reach the same answer, or the alignment has no single optimum to trust.
+  // The final estimate uses every edge, from the verified pose, refined as that pose was (at full resolution when
+  // guided matching moved it); a second refinement from a start half a degree and 3 cm away (coarse to fine: at
+  // full resolution alone it would not walk that far) must reach the same answer, or the alignment has no single
+  // optimum to trust.
   Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
   const EdgeRefinementOptions* final_options = best.options;
   // The matches the pose agrees with join as intensity point factors (the paper's third feature type): on dense

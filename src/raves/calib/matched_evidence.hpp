@@ -1,8 +1,8 @@
 #pragma once
 // The matching route's part in the pipeline (paper III-B): first-estimate candidates solved from 2D-3D matches
 // between the LiDAR intensity image and the camera image, and, once a pose is verified, the matches it agrees
-// with and those guided by it as intensity point factors. Only dense clouds render photo-like intensity images; on single spinning
-// sweeps the matchers found next to no correct matches (measured), so the route is skipped there.
+// with and those guided by it as intensity point factors. Only dense clouds render photo-like intensity images;
+// on single spinning sweeps the matchers found next to no correct matches (measured), so both are skipped there.
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>

@@ -128,8 +128,6 @@ std::optional<GuidedPose> guidedPose(const std::vector<GuidedPair>& pairs, const
     result->inliers.clear();
     for (const int i : solved->inliers) result->inliers.push_back(matches[i]);
     ++result->rounds;
-    result->last_turn_deg = turn_deg;
-    result->last_shift_m = shift_m;
   }
   if (result && result->rounds < 2) return std::nullopt;
   return result;

@@ -45,7 +45,6 @@ struct GuidedPose {
   /// The last round's, pixels in the full-resolution image, `view` = pair index, `point_index` into its cloud.
   std::vector<LiftedMatch> inliers;
   int rounds = 0;                    ///< rounds that moved the pose
-  double last_turn_deg = 0.0, last_shift_m = 0.0;  ///< how far the last of them moved it
 };
 
 /// The pose after the rounds, or nothing unless a second round, matching the rendering from the first round's
