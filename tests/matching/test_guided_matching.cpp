@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "raves/core/transform.hpp"
 #include "raves/matching/guided_matching.hpp"
 #include "raves/sim/simulation.hpp"
@@ -45,15 +48,19 @@ TEST(GuidedMatching, PullsAPoseADegreeAndDecimetresOffBackToTheTruth) {
   EXPECT_GE(guided->rounds, 2);
   EXPECT_LT(rotationErrorDeg(guided->T_camera_lidar, c.T_camera_lidar), 0.2);
   EXPECT_LT(centreErrorM(guided->T_camera_lidar, c.T_camera_lidar), 0.03);
-  // The inliers are real correspondences: under the ground truth most reproject within a few pixels of their match.
+  // The inliers are real correspondences: under the ground truth most reproject within a few pixels of their match,
+  // and the typical one within a pixel (peaks are located between pixels, and each match follows its own point).
   ASSERT_GE(guided->inliers.size(), 10u);
-  int close = 0;
+  std::vector<double> distances;
   for (const LiftedMatch& m : guided->inliers) {
     EXPECT_EQ(m.view, 0);
     const auto pixel = c.camera->project(c.T_camera_lidar * m.p_lidar);
-    if (pixel && (*pixel - m.q_image).norm() < 4.0) ++close;
+    distances.push_back(pixel ? (*pixel - m.q_image).norm() : 1e9);
   }
-  EXPECT_GE(close, int(0.8 * guided->inliers.size()));
+  const auto close = std::count_if(distances.begin(), distances.end(), [](double d) { return d < 4.0; });
+  EXPECT_GE(close, long(0.8 * distances.size()));
+  std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
+  EXPECT_LT(distances[distances.size() / 2], 1.0);
 }
 
 TEST(GuidedMatching, MatchesEveryPairOfARig) {

@@ -23,6 +23,21 @@ cv::Mat gradientMagnitude(const cv::Mat& image, double to_unit) {
   return magnitude;
 }
 
+// Where a correlation peak lies between pixels: a parabola through it and its neighbours, per axis.
+Eigen::Vector2d subpixelOffset(const cv::Mat& correlation, const cv::Point& peak) {
+  auto vertex = [](float before, float at, float after) {
+    const float curvature = before - 2 * at + after;
+    return curvature < 0 ? std::clamp(0.5 * (before - after) / curvature, -0.5, 0.5) : 0.0;
+  };
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+  const float at = correlation.at<float>(peak);
+  if (peak.x > 0 && peak.x + 1 < correlation.cols)
+    offset.x() = vertex(correlation.at<float>(peak.y, peak.x - 1), at, correlation.at<float>(peak.y, peak.x + 1));
+  if (peak.y > 0 && peak.y + 1 < correlation.rows)
+    offset.y() = vertex(correlation.at<float>(peak.y - 1, peak.x), at, correlation.at<float>(peak.y + 1, peak.x));
+  return offset;
+}
+
 struct PreparedPair {
   PointCloud rendered_points;            // the cloud, or its subsample
   std::vector<std::size_t> cloud_index;  // of each rendered point in the cloud
@@ -77,16 +92,22 @@ void matchPair(const PreparedPair& pair, int pair_index, const CameraModel& work
       cv::Point peak;
       cv::minMaxLoc(correlation, nullptr, &best, nullptr, &peak);
       if (best < options.min_correlation) continue;
+      const Eigen::Vector2d shift = Eigen::Vector2d(peak.x - radius, peak.y - radius) + subpixelOffset(correlation, peak);
       cv::circle(correlation, peak, 6, cv::Scalar(-1.0), cv::FILLED);
       cv::minMaxLoc(correlation, nullptr, &second);
       if (second > options.max_second_peak * best) continue;
       const auto points = rendered.pointsAt(px, py);
       if (points.empty()) continue;
-      const Eigen::Vector2d q_working(px - radius + peak.x, py - radius + peak.y);
+      // The patch moved by `shift`, and so did the point lifted from its centre pixel, which its splat may cover
+      // from a pixel or two away.
+      const Eigen::Vector3d p_lidar = pair.rendered_points.points[points.front()].cast<double>();
+      const auto rendered_at = working.project(T * p_lidar);
+      if (!rendered_at) continue;
+      const Eigen::Vector2d q_working = *rendered_at + shift;
       const auto bearing = working.unproject(q_working);
       if (!bearing) continue;
       LiftedMatch m;
-      m.p_lidar = pair.rendered_points.points[points.front()].cast<double>();
+      m.p_lidar = p_lidar;
       m.q_image = (q_working.array() + 0.5) * to_full - 0.5;
       m.bearing_camera = bearing->normalized();
       m.point_index = std::uint32_t(pair.cloud_index[points.front()]);
@@ -97,6 +118,10 @@ void matchPair(const PreparedPair& pair, int pair_index, const CameraModel& work
 }
 
 }  // namespace
+
+double guidedInlierPx(const CameraModel& camera, const GuidedMatchingOptions& options) {
+  return options.inlier_px * std::max(1.0, camera.width() / double(options.max_image_width));
+}
 
 std::optional<GuidedPose> guidedPose(const std::vector<GuidedPair>& pairs, const CameraModel& camera,
                                      const Eigen::Isometry3d& start, const GuidedMatchingOptions& options) {

@@ -2,7 +2,8 @@
 // Matches that follow a pose. The cloud's intensity rendered through the camera itself, from a candidate pose,
 // looks like the photo displaced by the pose's error: patches of its gradient are found again in the photo's
 // gradient by normalised cross-correlation within a small window, with no invariant descriptor to confuse
-// texture. PnP on those matches moves the pose, a rendering from there is matched in a smaller window, and so on.
+// texture; each peak is located between pixels, and the point lifted from the patch moves with it. PnP on those
+// matches moves the pose, a rendering from there is matched in a smaller window, and so on.
 // On dense simulated scans whose verified pose was 0.5-1.6 deg and 12-50 cm off, 40-85 % of the first round's
 // matches were right (of the descriptor matcher's, 0-35 %), enough for PnP to find the translation the edges
 // leave loose.
@@ -46,6 +47,9 @@ struct GuidedPose {
   std::vector<LiftedMatch> inliers;
   int rounds = 0;                    ///< rounds that moved the pose
 };
+
+/// PnP's inlier threshold in the pixels of `camera` (the options give it at the matching width).
+double guidedInlierPx(const CameraModel& camera, const GuidedMatchingOptions& options = {});
 
 /// The pose after the rounds, or nothing unless a second round, matching the rendering from the first round's
 /// pose, confirmed it (on a semi-structured scene a single round of 11 matches moved the camera centre from 5 to
