@@ -216,41 +216,59 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   clock.lap("verify");
 
   Verified& best = verified.front();
-  // The final estimate uses every edge, from the verified pose, refined as that pose was (at full resolution when
-  // guided matching moved it); a second refinement from a start half a degree and 3 cm away (coarse to fine: at
-  // full resolution alone it would not walk that far) must reach the same answer, or the alignment has no single
-  // optimum to trust.
-  Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
-  const EdgeRefinementOptions* final_options = best.options;
-  // The matches the pose agrees with join as intensity point factors (the paper's third feature type): on dense
-  // clouds those that follow the verified pose, whose PnP also moves it, and those of the matching route.
-  FactorSet points;
+  // The final estimate uses every edge, from the verified pose, refined as that pose was. On photo-like clouds
+  // guided matching first moves the pose and the refinement runs at full resolution only: the edges converge from
+  // within about 0.3 deg of the truth (measured on simulated dense scans), the PnP pose is there, and the coarse
+  // levels would only add their bias. The matches the pose agrees with join as intensity point factors (the
+  // paper's third feature type): those of guided matching and those of the matching route.
   const double agreeing_px = 4e-3 * camera.width();
-  if (options.guided_matching) {
-    progress("guided matching", 0.0);
-    std::vector<GuidedPair> guided_pairs;
-    for (std::size_t i = 0; i < pairs.size(); ++i) guided_pairs.push_back({&evidence[i]->cloud, pairs[i].image});
-    if (const auto guided = guidedEvidence(guided_pairs, camera, verified_pose)) {
-      // The edges converge from within about 0.3 deg of the truth (measured on simulated dense scans): the PnP
-      // pose is there, and the coarse levels would only add their bias.
-      verified_pose = guided->T_camera_lidar;
-      final_options = &fine_only;
-      points = guided->points;
-      result.feature_counts["guided_point_matches"] = int(points.points.size());
-      result.statistics["guided_matching_rounds"] = guided->rounds;
+  std::vector<GuidedPair> guided_pairs;
+  for (std::size_t i = 0; i < pairs.size(); ++i) guided_pairs.push_back({&evidence[i]->cloud, pairs[i].image});
+  struct FinalEstimate {
+    Eigen::Isometry3d start;  // where the refinement began: the verified pose, or guided matching's
+    FactorSet points;
+    std::optional<GuidedEvidence> guided;
+    OptimisationResult refined;
+  };
+  auto finalEstimate = [&](const Eigen::Isometry3d& verified_pose, const EdgeRefinementOptions& how) {
+    FinalEstimate estimate{verified_pose, {}, std::nullopt, {}};
+    const EdgeRefinementOptions* refinement = &how;
+    if (options.guided_matching) estimate.guided = guidedEvidence(guided_pairs, camera, verified_pose);
+    if (estimate.guided) {
+      estimate.start = estimate.guided->T_camera_lidar;
+      estimate.points = estimate.guided->points;
+      refinement = &fine_only;
     }
-    clock.lap("guided matching");
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const FactorSet agreeing = agreeingPointFactors(matched[i].matches, camera, estimate.start, agreeing_px, int(i));
+      estimate.points.points.insert(estimate.points.points.end(), agreeing.points.begin(), agreeing.points.end());
+    }
+    estimate.refined = refineWithEdges(all_edges, estimate.points, estimate.start, *refinement);
+    return estimate;
+  };
+  progress("refine", 0.0);
+  const Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
+  const FinalEstimate final_estimate = finalEstimate(verified_pose, *best.options);
+  const FactorSet& points = final_estimate.points;
+  best.refined = final_estimate.refined;
+  if (final_estimate.guided) {
+    result.feature_counts["guided_point_matches"] = int(final_estimate.guided->points.points.size());
+    result.statistics["guided_matching_rounds"] = final_estimate.guided->rounds;
   }
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const FactorSet agreeing =
-        agreeingPointFactors(matched[i].matches, camera, verified_pose, agreeing_px, int(i));
-    points.points.insert(points.points.end(), agreeing.points.begin(), agreeing.points.end());
-  }
-  best.refined = refineWithEdges(all_edges, points, verified_pose, *final_options);
   result.statistics["verified_fine_only"] = best.options == &fine_only;
   result.statistics["verified_from_centre_sweep"] = best.from_centre_sweep;
+  // The same estimate from a start half a degree and 3 cm away must reach the same answer, or the alignment has
+  // no single optimum to trust. Guided matching is repeated from there; without it (or when it confirms nothing
+  // from there) the edges are refined coarse to fine, since at full resolution alone they would not walk that
+  // far. (Refined coarse to fine from nudged guided poses instead, right answers on 5 of 30 dense simulated scenes
+  // ended 3.4-6.8 cm or 0.4-1.3 deg away: the coarse levels' bias.)
   const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
-  const OptimisationResult check = refineWithEdges(all_edges, points, perturbLeft(verified_pose, nudge), refine);
+  std::optional<FinalEstimate> repeated;
+  if (final_estimate.guided) repeated = finalEstimate(perturbLeft(verified_pose, nudge), fine_only);
+  const bool guided_repeated = repeated && repeated->guided;
+  const OptimisationResult check =
+      guided_repeated ? repeated->refined
+                      : refineWithEdges(all_edges, points, perturbLeft(final_estimate.start, nudge), refine);
   const double disagreement_deg =
       rotationAngleDeg(check.T_camera_lidar.rotation() * best.refined.T_camera_lidar.rotation().transpose());
   const double disagreement_m = (check.T_camera_lidar.translation() - best.refined.T_camera_lidar.translation()).norm();
@@ -286,10 +304,15 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // The Hessian's deviations are widened to what the alignment itself can tell apart (translation) and to how
   // far the feature types disagree (both).
   Eigen::Vector3d slides = indistinguishableShifts(held_out_fine, best.refined.T_camera_lidar);
-  // Point matches pin the centre too: it can move no farther than both kinds of evidence allow.
+  // Point matches pin the centre too: it can move no farther than both kinds of evidence allow. Guided matches are
+  // as precise as guided matching's inlier threshold (sub-pixel peaks: 0.7-1.3 px RMS on dense simulated scans).
+  const double matched_px = final_estimate.guided ? guidedInlierPx(camera) : agreeing_px;
   if (!points.points.empty())
-    slides = slides.cwiseMin(indistinguishableShifts(points, camera, best.refined.T_camera_lidar, agreeing_px));
-  const Vector6d spread = featureTypeSpread(all_edges, best.refined.T_camera_lidar, refine);
+    slides = slides.cwiseMin(indistinguishableShifts(points, camera, best.refined.T_camera_lidar, matched_px));
+  // Guided matches anchor the translation one edge type alone would leave to slide (on a dense simulated scene,
+  // from a right answer 0.8 cm off the truth, one edge type refined alone moved the camera centre 22 cm).
+  const Vector6d spread =
+      featureTypeSpread(all_edges, best.refined.T_camera_lidar, refine, final_estimate.guided ? points : FactorSet{});
   Vector6d widen = Vector6d::Ones();
   for (int k = 0; k < 6; ++k) {
     const double sd = std::sqrt(std::max(best.refined.covariance(k, k), 1e-12));
@@ -321,14 +344,20 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // answers; near misses (0.3-2 deg, 12-31 cm: a local optimum where rotation and translation errors cancel)
   // settled at 0.035-0.040 on seeds 7200-7211 and 7300-7305, one of them passing every other check.
   constexpr double kMinScore = 0.042, kMinMargin = 2.0, kMaxRestartDeg = 0.5, kMaxRestartM = 0.03;
+  // Where guided matching confirmed the pose again from the nudged start, its matches carry the evidence: the
+  // edges need only not contradict them (right answers so confirmed aligned 0.038-0.16 per visible point on 30
+  // dense simulated scenes), and the answer must repeat within half the success bound (those right answers
+  // repeated within 0-5.1 cm; the one near miss, 16 cm off, 33 cm away).
+  const double min_score = guided_repeated ? 0.03 : kMinScore;
+  const double max_restart_m = guided_repeated ? 0.05 : kMaxRestartM;
   constexpr double kMaxSlideM = 0.1;  // success means within 10 cm
   // Feature types refined alone from right answers on 18 simulated dense scenes ended within 0.33 deg of them;
   // on the real LCE-Calib sweeps, where the result was 1.3-2.7 deg off, 0.3-1.0 deg away.
   constexpr double kMaxSpreadDeg = 0.5, kMaxSpreadM = 0.1;
-  if (best.score_per_visible < kMinScore)
+  if (best.score_per_visible < min_score)
     return failed(result, "no candidate aligns the LiDAR edges with the image edges (best alignment " +
                               std::to_string(best.score_per_visible) + " per visible edge point)");
-  if (disagreement_deg > kMaxRestartDeg || disagreement_m > kMaxRestartM)
+  if (disagreement_deg > kMaxRestartDeg || disagreement_m > max_restart_m)
     return failed(result, fmt::format("refinement does not settle: a restart 0.5 deg and 3 cm away ends {:.2f} deg "
                                       "and {:.1f} cm from it",
                                       disagreement_deg, 100 * disagreement_m));

@@ -5,7 +5,8 @@
 namespace raves {
 
 Vector6d featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Isometry3d& T,
-                           const EdgeRefinementOptions& refinement, const FeatureTypeSpreadOptions& options) {
+                           const EdgeRefinementOptions& refinement, const FactorSet& anchor,
+                           const FeatureTypeSpreadOptions& options) {
   EdgeRefinementOptions alone = refinement;
   alone.start_level = 0;  // the result is already in the basin; coarse levels would add their own bias
   std::size_t group_count = 0;
@@ -17,8 +18,10 @@ Vector6d featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Iso
     for (const auto& p : pairs)
       if (g < p.groups.size() && p.groups[g].edges->size() > 0) one_type.push_back({{p.groups[g]}, p.pyramid});
     if (one_type.empty()) continue;
-    const OptimisationResult r = refineWithEdges(one_type, {}, T, alone);
-    if (r.active < options.min_active_factors) continue;
+    const OptimisationResult r = refineWithEdges(one_type, anchor, T, alone);
+    const auto active_edges = std::count_if(r.kinds.begin(), r.kinds.end(),
+                                            [](FeatureKind k) { return k != FeatureKind::IntensityPoint; });
+    if (std::size_t(active_edges) < options.min_active_factors) continue;
     ++refined_types;
     const Eigen::Vector3d rotation = logSO3(r.T_camera_lidar.rotation() * T.rotation().transpose());
     const Eigen::Vector3d translation = r.T_camera_lidar.translation() - T.translation();

@@ -17,8 +17,11 @@ struct FeatureTypeSpreadOptions {
 
 /// Per axis ([rotation rad, translation m], camera frame, as the covariance), the largest absolute difference
 /// between `T_camera_lidar` and a refinement from it at full resolution on one edge group alone (group k of
-/// every pair at once). Zero when fewer than two groups have enough features to disagree.
+/// every pair at once) together with `anchor`: point matches that pin what one edge type alone would leave
+/// loose, so that the spread shows disagreement rather than the slide of a weak direction. Zero when fewer than
+/// two groups have enough features to disagree.
 Vector6d featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Isometry3d& T_camera_lidar,
-                           const EdgeRefinementOptions& refinement, const FeatureTypeSpreadOptions& options = {});
+                           const EdgeRefinementOptions& refinement, const FactorSet& anchor = {},
+                           const FeatureTypeSpreadOptions& options = {});
 
 }  // namespace raves
