@@ -30,9 +30,11 @@ struct GuidedMatchingOptions {
   double inlier_px = 3.0;         ///< PnP's inlier threshold
   int min_inliers = 10;
   /// A round that would turn the pose farther or move the camera centre farther is rejected: its matches have
-  /// gone wrong.
+  /// gone wrong. A verified pose may have its centre up to a metre off (the edges of a far scene let it slide);
+  /// on a local map verified 66 cm off, the first round's PnP (39 of 59 matches agreeing) moved it 66 cm, and the
+  /// calibration ended 1.3 cm off (0.6 m allowed no move at all).
   double max_rotation_step_deg = 3.0;
-  double max_centre_step_m = 0.6;
+  double max_centre_step_m = 1.0;
 };
 
 /// One (cloud, image) pair of a rig; the pairs share the camera and the extrinsic.
