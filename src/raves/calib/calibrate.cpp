@@ -305,7 +305,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // far the feature types disagree (both).
   Eigen::Vector3d slides = indistinguishableShifts(held_out_fine, best.refined.T_camera_lidar);
   // Point matches pin the centre too: it can move no farther than both kinds of evidence allow. Guided matches are
-  // as precise as guided matching's inlier threshold (sub-pixel peaks: 0.7-1.3 px RMS on dense simulated scans).
+  // as precise as guided matching's inlier threshold (sub-pixel peaks: 0.67-1.12 px RMS on dense simulated scans).
   const double matched_px = final_estimate.guided ? guidedInlierPx(camera) : agreeing_px;
   if (!points.points.empty())
     slides = slides.cwiseMin(indistinguishableShifts(points, camera, best.refined.T_camera_lidar, matched_px));
@@ -348,8 +348,9 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // edges need only not contradict them (right answers so confirmed aligned 0.038-0.16 per visible point on 30
   // dense simulated scenes), and the answer must repeat within half the success bound (those right answers
   // repeated within 0-5.1 cm; the one near miss, 16 cm off, 33 cm away).
-  const double min_score = guided_repeated ? 0.03 : kMinScore;
-  const double max_restart_m = guided_repeated ? 0.05 : kMaxRestartM;
+  constexpr double kMinScoreGuided = 0.03, kMaxRestartGuidedM = 0.05;
+  const double min_score = guided_repeated ? kMinScoreGuided : kMinScore;
+  const double max_restart_m = guided_repeated ? kMaxRestartGuidedM : kMaxRestartM;
   constexpr double kMaxSlideM = 0.1;  // success means within 10 cm
   // Feature types refined alone from right answers on 18 simulated dense scenes ended within 0.33 deg of them;
   // on the real LCE-Calib sweeps, where the result was 1.3-2.7 deg off, 0.3-1.0 deg away.
