@@ -3,7 +3,7 @@
 // - edge alignment: how close projected LiDAR edges (plane intersections, range jumps) fall to image edges,
 //   beyond what chance gives (the mean over the image is subtracted, so textured images do not score high);
 // - mutual information of projected LiDAR intensity and image grey (Pandey et al. 2012), when the cloud has
-//   intensity.
+//   intensity (calib/intensity_information.hpp).
 // Both are larger for better extrinsics; their absolute values depend on the scene, so compare runs on the
 // same data only.
 #include <Eigen/Geometry>
@@ -20,8 +20,7 @@ namespace raves {
 struct TargetlessScore {
   double edge_alignment = 0.0;  ///< in [-1, 1]: mean edge proximity at the projected LiDAR edges minus chance
   std::size_t edge_points_visible = 0;
-  std::optional<double> mutual_information_bits;  ///< absent without intensity
-  std::size_t intensity_points_visible = 0;
+  std::optional<double> mutual_information_bits;  ///< absent without intensity or with too few points in view
 };
 
 class TargetlessScorer {
