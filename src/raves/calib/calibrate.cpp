@@ -9,8 +9,10 @@
 #include <memory>
 #include <opencv2/imgproc.hpp>
 
+#include "raves/calib/candidate_ranking.hpp"
 #include "raves/calib/centre_sweep.hpp"
 #include "raves/calib/feature_type_spread.hpp"
+#include "raves/calib/intensity_information.hpp"
 #include "raves/calib/matched_evidence.hpp"
 #include "raves/calib/pair_evidence.hpp"
 #include "raves/calib/translation_profile.hpp"
@@ -164,6 +166,28 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   std::vector<RotationCandidate> to_verify(candidates.begin(), candidates.begin() + search_count);
   to_verify.insert(to_verify.end(), matched_candidates.begin(),
                    matched_candidates.begin() + std::min(matched_candidates.size(), 2 * pairs.size()));
+  // The intensities' mutual information with the grey image, the second judge, where every pair has intensity.
+  std::vector<IntensityInformation> information;
+  for (std::size_t i = 0; i < pairs.size(); ++i) information.emplace_back(evidence[i]->cloud, *pairs[i].image, camera);
+  const bool informed = std::all_of(information.begin(), information.end(),
+                                    [](const IntensityInformation& i) { return i.usable(); });
+  auto informationBits = [&](const Eigen::Isometry3d& T) {
+    double sum = 0.0;
+    for (const IntensityInformation& i : information) sum += i.bits(T).value_or(0.0);
+    return sum / double(information.size());
+  };
+  // The search's candidates it agrees with best join those verified: on simulated local maps of spinning LiDARs
+  // the edges ranked a candidate 1-9 deg from the truth 7th-60th, where its information ranked it first to third.
+  constexpr std::size_t kInformationProposals = 2;
+  if (informed && candidates.size() > search_count) {
+    std::vector<std::pair<double, std::size_t>> by_information;
+    for (std::size_t i = search_count; i < candidates.size(); ++i)
+      by_information.push_back({informationBits(candidates[i].T_camera_lidar), i});
+    const std::size_t proposed = std::min(kInformationProposals, by_information.size());
+    std::partial_sort(by_information.begin(), by_information.begin() + proposed, by_information.end(),
+                      std::greater<>());
+    for (std::size_t k = 0; k < proposed; ++k) to_verify.push_back(candidates[by_information[k].second]);
+  }
   const std::size_t verify_count = to_verify.size();
   EdgeRefinementOptions refine;
   refine.optimiser.distribution_weights = options.distribution_weights;
@@ -174,6 +198,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     const EdgeRefinementOptions* options;
     double score;
     double score_per_visible;
+    double information = 0.0;  // bits; 0 where the clouds have no intensity
     bool from_centre_sweep = false;
   };
   // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win; judged
@@ -184,9 +209,21 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     OptimisationResult r = refineWithEdges(fit_edges, {}, start, how);
     const double s = combinedScore(held_out_fine, r.T_camera_lidar);
     const double visible = combinedVisibleFraction(held_out_middle, r.T_camera_lidar);
-    return Verified{std::move(r), &how, s, visible > 0.02 ? s / visible : 0.0};
+    const double bits = informed ? informationBits(r.T_camera_lidar) : 0.0;
+    return Verified{std::move(r), &how, s, visible > 0.02 ? s / visible : 0.0, bits};
   };
-  auto byScore = [](const Verified& a, const Verified& b) { return a.score > b.score; };
+  // A distinct pose is another peak of the search: nearer ones are the same basin, less converged.
+  const RankingOptions ranking{informed, RotationSearchOptions{}.min_peak_separation_deg};
+  auto judged = [](const Verified& v) {
+    return JudgedPose{v.refined.T_camera_lidar.rotation(), v.score, v.information};
+  };
+  auto rank = [&](std::vector<Verified>& list) {
+    std::vector<JudgedPose> poses;
+    for (const Verified& v : list) poses.push_back(judged(v));
+    std::vector<Verified> ordered;
+    for (const std::size_t i : rankJudgedPoses(poses, ranking)) ordered.push_back(std::move(list[i]));
+    list = std::move(ordered);
+  };
   std::vector<Verified> verified;
   for (std::size_t i = 0; i < verify_count; ++i) {
     progress("verify", double(i) / verify_count);
@@ -203,7 +240,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
                     verified.back().refined.active);
     }
   }
-  std::sort(verified.begin(), verified.end(), byScore);
+  rank(verified);
   // The winner's camera centre swept, the rotation re-fitted at each: the best few are verified alike (measured
   // on 18 dense cases: 11 right instead of 10, 9 accepted instead of 7; a room 2.6 deg / 31 cm off ended 0.03 deg
   // / 0.2 cm off).
@@ -212,7 +249,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     verified.push_back(verify(swept.T_camera_lidar, fine_only));
     verified.back().from_centre_sweep = true;
   }
-  std::stable_sort(verified.begin(), verified.end(), byScore);
+  rank(verified);
   clock.lap("verify");
 
   Verified& best = verified.front();
@@ -278,19 +315,15 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   result.T_camera_lidar = best.refined.T_camera_lidar;
   result.statistics["alignment_score"] = best.score;
   result.statistics["alignment_per_visible_point"] = best.score_per_visible;
-  // A distinct pose is another peak of the search: nearer ones are the same basin, less converged.
-  const double distinct_deg = RotationSearchOptions{}.min_peak_separation_deg;
-  double runner_up = 0.0;
-  for (std::size_t i = 1; i < verified.size(); ++i) {
-    const double angle = rotationAngleDeg(verified[i].refined.T_camera_lidar.rotation() *
-                                          best.refined.T_camera_lidar.rotation().transpose());
-    if (angle > distinct_deg) {
-      runner_up = verified[i].score;
-      result.statistics["runner_up_angle_deg"] = angle;
-      break;
-    }
+  std::vector<JudgedPose> others;
+  for (std::size_t i = 1; i < verified.size(); ++i) others.push_back(judged(verified[i]));
+  const Distinctness distinctness = judgeDistinctness(judged(best), others, ranking);
+  result.statistics["runner_up_score"] = distinctness.runner_up_edge_score;
+  if (distinctness.runner_up_edge_score > 0) result.statistics["runner_up_angle_deg"] = distinctness.runner_up_angle_deg;
+  if (informed) {
+    result.statistics["intensity_information_bits"] = best.information;
+    result.statistics["runner_up_information_bits"] = distinctness.runner_up_information;
   }
-  result.statistics["runner_up_score"] = runner_up;
   result.statistics["peak_contrast"] = combinedPeakContrast(held_out_fine, best.refined.T_camera_lidar);
   if (pairs.size() > 1)
     for (std::size_t i = 0; i < pairs.size(); ++i)
@@ -339,11 +372,11 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
 
   // 6. Honesty: an alignment that is not clearly better than chance, or than another distinct pose, is a failure.
   // Over 26 simulated dense cases (seeds 6000-6005 with and without a guess, 7000-7017), right answers beat
-  // the runner-up by 2.15-5.9 times and settled within 0.45 deg / 4 cm on restart; wrong ones mostly scored
+  // the runner-up by 2.15-5.9 times (the ranking's edge margin is 2) and settled within 0.45 deg / 4 cm on restart; wrong ones mostly scored
   // within 2 times of a distinct pose or moved on restart. Alignment per visible point was 0.044-0.12 for right
   // answers; near misses (0.3-2 deg, 12-31 cm: a local optimum where rotation and translation errors cancel)
   // settled at 0.035-0.040 on seeds 7200-7211 and 7300-7305, one of them passing every other check.
-  constexpr double kMinScore = 0.042, kMinMargin = 2.0, kMaxRestartDeg = 0.5, kMaxRestartM = 0.03;
+  constexpr double kMinScore = 0.042, kMaxRestartDeg = 0.5, kMaxRestartM = 0.03;
   // Where guided matching confirmed the pose again from the nudged start, its matches carry the evidence: the
   // edges need only not contradict them (right answers so confirmed aligned 0.038-0.16 per visible point on 30
   // dense simulated scenes), and the answer must repeat within half the success bound (those right answers
@@ -373,9 +406,14 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     return failed(result, fmt::format("the feature types disagree: refined on one type alone the pose moves {:.2f} "
                                       "deg and {:.1f} cm",
                                       spread_deg, 100 * spread_m));
-  if (runner_up > 0 && best.score < kMinMargin * runner_up)
-    return failed(result, "two distinct poses align about equally well (scores " + std::to_string(best.score) +
-                              " and " + std::to_string(runner_up) + "): the scene is ambiguous");
+  const std::string scores =
+      informed ? fmt::format("edge scores {:.4f} and {:.4f}, information {:.3f} and {:.3f} bits", best.score,
+                             distinctness.runner_up_edge_score, best.information, distinctness.runner_up_information)
+               : fmt::format("scores {:.4f} and {:.4f}", best.score, distinctness.runner_up_edge_score);
+  if (distinctness.contradicted)
+    return failed(result, "the edges prefer a distinct pose to the intensities' (" + scores + "): the scene is ambiguous");
+  if (!distinctness.distinct)
+    return failed(result, "two distinct poses align about equally well (" + scores + "): the scene is ambiguous");
   result.ok = true;
   return result;
 }
