@@ -319,7 +319,8 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   for (std::size_t i = 1; i < verified.size(); ++i) others.push_back(judged(verified[i]));
   const Distinctness distinctness = judgeDistinctness(judged(best), others, ranking);
   result.statistics["runner_up_score"] = distinctness.runner_up_edge_score;
-  if (distinctness.runner_up_edge_score > 0) result.statistics["runner_up_angle_deg"] = distinctness.runner_up_angle_deg;
+  if (distinctness.runner_up_edge_score > 0)
+    result.statistics["runner_up_angle_deg"] = distinctness.runner_up_angle_deg;
   if (informed) {
     result.statistics["intensity_information_bits"] = best.information;
     result.statistics["runner_up_information_bits"] = distinctness.runner_up_information;
@@ -372,10 +373,11 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
 
   // 6. Honesty: an alignment that is not clearly better than chance, or than another distinct pose, is a failure.
   // Over 26 simulated dense cases (seeds 6000-6005 with and without a guess, 7000-7017), right answers beat
-  // the runner-up by 2.15-5.9 times (the ranking's edge margin is 2) and settled within 0.45 deg / 4 cm on restart; wrong ones mostly scored
-  // within 2 times of a distinct pose or moved on restart. Alignment per visible point was 0.044-0.12 for right
-  // answers; near misses (0.3-2 deg, 12-31 cm: a local optimum where rotation and translation errors cancel)
-  // settled at 0.035-0.040 on seeds 7200-7211 and 7300-7305, one of them passing every other check.
+  // the runner-up by 2.15-5.9 times (the ranking's edge margin is 2) and settled within 0.45 deg / 4 cm on
+  // restart; wrong ones mostly scored within 2 times of a distinct pose or moved on restart. Alignment per visible
+  // point was 0.044-0.12 for right answers; near misses (0.3-2 deg, 12-31 cm: a local optimum where rotation and
+  // translation errors cancel) settled at 0.035-0.040 on seeds 7200-7211 and 7300-7305, one of them passing every
+  // other check.
   constexpr double kMinScore = 0.042, kMaxRestartDeg = 0.5, kMaxRestartM = 0.03;
   // Where guided matching confirmed the pose again from the nudged start, its matches carry the evidence: the
   // edges need only not contradict them (right answers so confirmed aligned 0.038-0.16 per visible point on 30
@@ -411,7 +413,8 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
                              distinctness.runner_up_edge_score, best.information, distinctness.runner_up_information)
                : fmt::format("scores {:.4f} and {:.4f}", best.score, distinctness.runner_up_edge_score);
   if (distinctness.contradicted)
-    return failed(result, "the edges prefer a distinct pose to the intensities' (" + scores + "): the scene is ambiguous");
+    return failed(result,
+                  "the edges prefer a distinct pose to the intensities' (" + scores + "): the scene is ambiguous");
   if (!distinctness.distinct)
     return failed(result, "two distinct poses align about equally well (" + scores + "): the scene is ambiguous");
   result.ok = true;

@@ -49,7 +49,8 @@ Distinctness judgeDistinctness(const JudgedPose& winner, const std::vector<Judge
     }
     d.runner_up_information = std::max(d.runner_up_information, p.information);
   }
-  const bool by_edges = d.runner_up_edge_score <= 0 || winner.edge_score >= options.min_edge_margin * d.runner_up_edge_score;
+  const bool by_edges =
+      d.runner_up_edge_score <= 0 || winner.edge_score >= options.min_edge_margin * d.runner_up_edge_score;
   const bool by_information =
       options.informed && winner.information >= options.min_information_margin * d.runner_up_information;
   d.distinct = by_edges || by_information;
