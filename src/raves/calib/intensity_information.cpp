@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 
 #include "raves/core/opencv_bridge.hpp"
 #include "raves/render/projection.hpp"
@@ -30,11 +29,7 @@ std::array<std::uint8_t, 256> equalisedLevels(const std::array<double, 256>& his
 }
 
 ImageU8 greyBins(const ImageU8& image) {
-  cv::Mat grey;
-  if (image.channels == 1)
-    grey = asMat(image);
-  else
-    cv::cvtColor(asMat(image), grey, image.channels == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+  const cv::Mat grey = greyMat(image);
   std::array<double, 256> histogram{};
   for (int y = 0; y < grey.rows; ++y)
     for (int x = 0; x < grey.cols; ++x) histogram[grey.at<std::uint8_t>(y, x)] += 1.0;

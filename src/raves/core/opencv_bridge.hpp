@@ -1,6 +1,9 @@
 #pragma once
 // Zero-copy views between raves images and cv::Mat. Include only from .cpp files: it pulls in OpenCV.
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
 
 #include "raves/core/image.hpp"
 
@@ -34,6 +37,20 @@ ImageT<T> fromMat(const cv::Mat& mat) {
   cv::Mat view = asMat(image);
   mat.copyTo(view);
   return image;
+}
+
+/// One grey channel: a view of a grey image, a conversion of a BGR or BGRA one. Throws std::invalid_argument for
+/// other channel counts.
+inline cv::Mat greyMat(const ImageU8& image) {
+  cv::Mat grey;
+  switch (image.channels) {
+    case 1: return asMat(image);
+    case 3: cv::cvtColor(asMat(image), grey, cv::COLOR_BGR2GRAY); return grey;
+    case 4: cv::cvtColor(asMat(image), grey, cv::COLOR_BGRA2GRAY); return grey;
+    default:
+      throw std::invalid_argument("unsupported channel count " + std::to_string(image.channels) +
+                                  " (grey, BGR or BGRA expected)");
+  }
 }
 
 }  // namespace raves

@@ -8,9 +8,7 @@
 namespace raves {
 
 std::optional<std::vector<Eigen::Vector2d>> detectCheckerboardCorners(const ImageU8& image, int cols, int rows) {
-  cv::Mat grey = asMat(image);
-  if (image.channels == 3) cv::cvtColor(grey, grey, cv::COLOR_BGR2GRAY);
-  if (image.channels == 4) cv::cvtColor(grey, grey, cv::COLOR_BGRA2GRAY);
+  const cv::Mat grey = greyMat(image);
   std::vector<cv::Point2f> corners;
   if (!cv::findChessboardCornersSB(grey, cv::Size(cols, rows), corners,
                                    cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY | cv::CALIB_CB_NORMALIZE_IMAGE))

@@ -11,18 +11,6 @@
 namespace raves {
 namespace {
 
-cv::Mat toGrey(const ImageU8& image) {
-  cv::Mat view = asMat(image);
-  cv::Mat grey;
-  switch (image.channels) {
-    case 1: grey = view; break;
-    case 3: cv::cvtColor(view, grey, cv::COLOR_BGR2GRAY); break;
-    case 4: cv::cvtColor(view, grey, cv::COLOR_BGRA2GRAY); break;
-    default: throw std::invalid_argument("detectImageEdges: unsupported channel count " + std::to_string(image.channels));
-  }
-  return grey;
-}
-
 // The q-quantile of |gradient| over all pixels, from a 1-unit histogram (the 3x3 Sobel L2 magnitude of an
 // 8-bit image is below 1443).
 double magnitudeQuantile(const cv::Mat& magnitude, double q) {
@@ -55,7 +43,7 @@ float bilinear(const cv::Mat& m, float x, float y) {
 
 ImageEdges detectImageEdges(const ImageU8& image, const ImageEdgeOptions& options) {
   if (image.empty() || image.width <= 0 || image.height <= 0) throw std::invalid_argument("detectImageEdges: empty image");
-  cv::Mat grey = toGrey(image);
+  cv::Mat grey = greyMat(image);
   if (options.blur_sigma > 0.0) {
     cv::Mat blurred;
     cv::GaussianBlur(grey, blurred, cv::Size(0, 0), options.blur_sigma, options.blur_sigma, cv::BORDER_REPLICATE);

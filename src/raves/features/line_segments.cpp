@@ -29,11 +29,7 @@ float LineSegment2D::distanceToSegment(const Eigen::Vector2f& p) const {
 
 std::vector<LineSegment2D> detectLineSegments(const ImageU8& image, const LineSegmentOptions& options) {
   if (image.empty()) throw std::invalid_argument("detectLineSegments: empty image");
-  cv::Mat view = asMat(image), grey;
-  if (image.channels == 1) grey = view;
-  else if (image.channels == 3) cv::cvtColor(view, grey, cv::COLOR_BGR2GRAY);
-  else if (image.channels == 4) cv::cvtColor(view, grey, cv::COLOR_BGRA2GRAY);
-  else throw std::invalid_argument("detectLineSegments: unsupported channel count");
+  cv::Mat grey = greyMat(image);
   if (options.blur_sigma > 0.0) {
     cv::Mat blurred;
     cv::GaussianBlur(grey, blurred, cv::Size(0, 0), options.blur_sigma);

@@ -146,12 +146,7 @@ MatchRouteResult runMatchRoute(const PointCloud& cloud, const ImageU8& image, co
 }
 
 ImageU8 workingGrey(const ImageU8& image, const CameraModel& working) {
-  cv::Mat grey;
-  const cv::Mat src = asMat(image);
-  if (image.channels == 3) cv::cvtColor(src, grey, cv::COLOR_BGR2GRAY);
-  else if (image.channels == 4) cv::cvtColor(src, grey, cv::COLOR_BGRA2GRAY);
-  else if (image.channels == 1) grey = src;
-  else throw std::invalid_argument("the image must be grey, BGR or BGRA");
+  cv::Mat grey = greyMat(image);
   if (grey.cols != working.width() || grey.rows != working.height())
     cv::resize(grey, grey, cv::Size(working.width(), working.height()), 0, 0, cv::INTER_AREA);
   return fromMat<std::uint8_t>(grey);
