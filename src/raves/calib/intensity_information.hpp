@@ -3,7 +3,7 @@
 // 2012): a second judge of a pose, independent of edges. Where the edges of a dense cloud are many but weak, it
 // tells right poses from wrong ones by far (on three simulated local maps the truth scored 1.5-7 times what the
 // wrong poses the edges preferred did). Its plain estimate grows as fewer points are seen (maximised from 10 deg
-// off on real KITTI sweeps, it ran to poses showing a few points, at ten times the truth's score), so the
+// off on real KITTI sweeps, it ran to poses showing a few points, at eight to nine times the truth's score), so the
 // small-sample bias is taken off and too few points give no score.
 #include <Eigen/Geometry>
 #include <cstdint>
