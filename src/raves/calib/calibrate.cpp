@@ -235,9 +235,9 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     // with both, 10 of 18 dense cases were right instead of 9, and 8 of 21 real pairs from a guess instead of 5.
     for (const EdgeRefinementOptions* how : {&refine, &fine_only}) {
       verified.push_back(verify(located.T_camera_lidar, *how));
-      spdlog::debug("candidate {}{}: search score {:.4f}, held-out score {:.4f}, {} features", i,
+      spdlog::debug("candidate {}{}: search score {:.4f}, held-out score {:.4f}, {:.3f} bits, {} features", i,
                     how == &fine_only ? " (fine only)" : "", to_verify[i].score, verified.back().score,
-                    verified.back().refined.active);
+                    verified.back().information, verified.back().refined.active);
     }
   }
   rank(verified);
