@@ -91,3 +91,30 @@ TEST(Calibrate, AWideImageIsCalibratedAtTheWorkingWidthAndReportedInItsOwnPixels
   }
   EXPECT_GT(max_x, 0.6 * c.camera->width());
 }
+
+TEST(Calibrate, ASpinningSweepInAVehicleFrameIsCalibratedFromItsSensor) {
+  sim::SimulationOptions o;
+  o.seed = 7103;
+  o.scene = sim::SceneKind::Outdoor;
+  o.lidar = sim::LidarKind::Hdl64;
+  o.random_extrinsic = true;
+  const sim::SimulatedCase c = sim::simulate(o);
+  // The sweep as a recording in a rear-axle frame holds it: the LiDAR 1.2 m forward and 1.8 m up.
+  Eigen::Isometry3d lidar_in_vehicle = Eigen::Isometry3d::Identity();
+  lidar_in_vehicle.translation() = Eigen::Vector3d(1.2, -0.4, 1.8);
+  PointCloud in_vehicle = c.clouds.front();
+  for (Eigen::Vector3f& p : in_vehicle.points) p = (lidar_in_vehicle * p.cast<double>()).cast<float>();
+  const Eigen::Isometry3d truth = c.T_camera_lidar * lidar_in_vehicle.inverse();
+  CalibrationOptions options;
+  options.initial = turnedTwoDegrees(truth);
+  const CalibrationResult r = calibrate(in_vehicle, c.image, *c.camera, options);
+  const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * truth.rotation().transpose());
+  const double centre_error = (r.T_camera_lidar.inverse().translation() - truth.inverse().translation()).norm();
+  std::printf("in the vehicle frame: %.3f deg, %.1f cm\n", rotation_error, 100 * centre_error);
+  EXPECT_LT(rotation_error, 0.5);
+  EXPECT_LT(centre_error, 0.05);
+  ASSERT_TRUE(r.statistics.count("lidar_origin_z_m"));
+  EXPECT_NEAR(r.statistics.at("lidar_origin_x_m"), 1.2, 0.01);
+  EXPECT_NEAR(r.statistics.at("lidar_origin_z_m"), 1.8, 0.01);
+  EXPECT_FALSE(r.warnings.empty());
+}

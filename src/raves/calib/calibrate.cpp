@@ -17,6 +17,7 @@
 #include "raves/calib/pair_evidence.hpp"
 #include "raves/calib/translation_profile.hpp"
 #include "raves/calib/uncertainty.hpp"
+#include "raves/features/sensor_origin.hpp"
 #include "raves/core/opencv_bridge.hpp"
 
 namespace raves {
@@ -421,15 +422,9 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   return result;
 }
 
-}  // namespace
-
-CalibrationResult calibrate(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
-                            const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
-  return calibrate({CalibrationPair{&cloud, &image}}, camera, options, diagnostics);
-}
-
-CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const CameraModel& camera,
-                            const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
+// The pipeline on images no wider than the working width.
+CalibrationResult calibrateAtWorkingSize(const std::vector<CalibrationPair>& pairs, const CameraModel& camera,
+                                         const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
   if (camera.width() <= options.max_working_width_px) return calibrateAsGiven(pairs, camera, options, diagnostics);
   const double scale = double(options.max_working_width_px) / camera.width();
   const std::unique_ptr<CameraModel> working_camera = camera.scaled(scale);
@@ -449,6 +444,43 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   if (result.statistics.count("residual_rms_px")) result.statistics["residual_rms_px"] /= scale;
   if (diagnostics)
     for (auto& pixel : diagnostics->feature_pixels) pixel = (pixel.array() + 0.5) / scale - 0.5;
+  return result;
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
+                            const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
+  return calibrate({CalibrationPair{&cloud, &image}}, camera, options, diagnostics);
+}
+
+CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const CameraModel& camera,
+                            const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
+  // Clouds of a spinning LiDAR stored in another frame (a vehicle's) are calibrated from the sensor, found from
+  // the first pair whose rings show it away from the origin, and the result is given in the clouds' frame.
+  std::optional<Eigen::Vector3d> origin;
+  for (std::size_t i = 0; i < pairs.size() && !origin; ++i) origin = offsetSpinningOrigin(*pairs[i].cloud);
+  if (!origin) return calibrateAtWorkingSize(pairs, camera, options, diagnostics);
+  Eigen::Isometry3d sensor_in_cloud = Eigen::Isometry3d::Identity();
+  sensor_in_cloud.translation() = *origin;
+  std::vector<PointCloud> centred(pairs.size());
+  std::vector<CalibrationPair> centred_pairs;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    centred[i] = *pairs[i].cloud;
+    for (Eigen::Vector3f& p : centred[i].points) p -= origin->cast<float>();
+    centred_pairs.push_back({&centred[i], pairs[i].image});
+  }
+  CalibrationOptions centred_options = options;
+  if (options.initial) centred_options.initial = *options.initial * sensor_in_cloud;
+  CalibrationResult result = calibrateAtWorkingSize(centred_pairs, camera, centred_options, diagnostics);
+  // A left perturbation of the camera pose is the same in either frame: the covariance stands as it is.
+  result.T_camera_lidar = result.T_camera_lidar * sensor_in_cloud.inverse();
+  if (diagnostics) diagnostics->T_initial = diagnostics->T_initial * sensor_in_cloud.inverse();
+  for (int k = 0; k < 3; ++k) result.statistics[std::string("lidar_origin_") + "xyz"[k] + "_m"] = (*origin)[k];
+  result.warnings.push_back(fmt::format(
+      "the cloud's frame is not the LiDAR's: its rings meet {:.2f} m from the origin, at [{:.2f} {:.2f} {:.2f}] m "
+      "(a vehicle frame?); calibrated from there, reported in the cloud's frame",
+      origin->norm(), origin->x(), origin->y(), origin->z()));
   return result;
 }
 
