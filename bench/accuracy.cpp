@@ -3,13 +3,15 @@
 // Per case: rotation and translation error against the ground truth and the checkerboard NRE where a board is
 // in view (both by `raves-calib evaluate`), wall time and peak memory of calibrate; then a summary.
 // Usage: accuracy [--cases FILE] [--data DIR] [--short] [--no-real] [--ablation] [--guess DEG METRES]
-//                 [--guess-no-translation DEG] [--image-sweep] [--work DIR]
+//                 [--guess-no-translation DEG] [--image-sweep] [--vehicle-frame X Y Z] [--work DIR]
 //   --short     the first 2 simulated cases and the first real pair (for CI)
 //   --ablation  every case twice, with and without the feature-distribution weights (the paper's ablation)
 //   --guess     calibrate from an initial guess: the ground truth turned DEG about a random axis and moved METRES
 //   --guess-no-translation  the ground truth turned DEG about a random axis, with its translation set to zero
 //   --image-sweep  sequences (frames=N in the case file) are calibrated on the sweep taken with the image alone,
 //                  not on their local map
+//   --vehicle-frame  every cloud moved into a frame in which the LiDAR sits at (X, Y, Z) metres, as recordings in
+//                  a vehicle's frame hold them (written as PCD beside the run), its ground truth with it
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,6 +31,7 @@
 #include "child_process.hpp"
 #include "real_pairs.hpp"
 #include "raves/core/transform.hpp"
+#include "raves/io/point_cloud_io.hpp"
 
 namespace fs = std::filesystem;
 using raves::bench::ChildRun;
@@ -137,6 +140,21 @@ std::vector<Case> realCases(const fs::path& data, const fs::path& work) {
   return cases;
 }
 
+Eigen::Isometry3d readGroundTruth(const std::string& path) {
+  const auto rows = nlohmann::json::parse(std::ifstream(path))["T_camera_lidar"];
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) m(r, k) = rows[r][k];
+  return raves::fromMatrix(m);
+}
+
+std::string writeExtrinsic(const Eigen::Isometry3d& T, const fs::path& path) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) out.push_back({T.matrix()(r, 0), T.matrix()(r, 1), T.matrix()(r, 2), T.matrix()(r, 3)});
+  std::ofstream(path) << nlohmann::json{{"T_camera_lidar", out}}.dump();
+  return path.string();
+}
+
 struct Guess {
   double degrees = 0.0, metres = 0.0;
   bool zero_translation = false;
@@ -144,11 +162,7 @@ struct Guess {
 
 // The ground truth moved by the guess offset in a direction drawn from `seed`, written as an extrinsic file.
 std::string writeGuess(const Case& c, const Guess& guess, unsigned seed, const fs::path& dir) {
-  const auto rows = nlohmann::json::parse(std::ifstream(c.ground_truth))["T_camera_lidar"];
-  Eigen::Matrix4d m;
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k) m(r, k) = rows[r][k];
-  Eigen::Isometry3d T = raves::fromMatrix(m);
+  Eigen::Isometry3d T = readGroundTruth(c.ground_truth);
   std::mt19937 rng(seed);
   std::normal_distribution<double> n;
   const Eigen::Vector3d axis = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
@@ -156,11 +170,28 @@ std::string writeGuess(const Case& c, const Guess& guess, unsigned seed, const f
   T.linear() = raves::expSO3(axis * guess.degrees * raves::kDegToRad) * T.rotation();
   T.translation() += guess.metres * shift;
   if (guess.zero_translation) T.translation().setZero();
-  nlohmann::json out = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) out.push_back({T.matrix()(r, 0), T.matrix()(r, 1), T.matrix()(r, 2), T.matrix()(r, 3)});
-  const fs::path path = dir / "initial.json";
-  std::ofstream(path) << nlohmann::json{{"T_camera_lidar", out}}.dump();
-  return path.string();
+  return writeExtrinsic(T, dir / "initial.json");
+}
+
+// The case with its clouds moved so that the LiDAR sits at `lidar_position`, written into `dir`.
+Case inVehicleFrame(Case c, const Eigen::Vector3d& lidar_position, const fs::path& dir) {
+  raves::CloudReadOptions read;
+  if (c.calibrate_extra.size() == 2 && c.calibrate_extra[0] == "--bin-fields") {
+    std::stringstream fields(c.calibrate_extra[1]);
+    for (std::string f; std::getline(fields, f, ',');) read.bin_fields.push_back(f);
+    c.calibrate_extra.clear();
+  }
+  for (std::size_t k = 0; k < c.clouds.size(); ++k) {
+    raves::PointCloud cloud = raves::readPointCloud(c.clouds[k], read);
+    for (Eigen::Vector3f& p : cloud.points) p += lidar_position.cast<float>();
+    c.clouds[k] = (dir / ("cloud_in_vehicle_" + std::to_string(k) + ".pcd")).string();
+    raves::writePcd(c.clouds[k], cloud);
+  }
+  Eigen::Isometry3d lidar_in_vehicle = Eigen::Isometry3d::Identity();
+  lidar_in_vehicle.translation() = lidar_position;
+  c.ground_truth = writeExtrinsic(readGroundTruth(c.ground_truth) * lidar_in_vehicle.inverse(),
+                                  dir / "ground_truth_in_vehicle.json");
+  return c;
 }
 
 Outcome runCase(const Case& c, const fs::path& dir, bool weights, const std::optional<std::string>& initial) {
@@ -258,6 +289,7 @@ int main(int argc, char** argv) {
   fs::path work = fs::temp_directory_path() / ("raves_accuracy_" + std::to_string(getpid()));
   bool short_mode = false, real = true, ablation = false, image_sweep_only = false;
   std::optional<Guess> guess;
+  std::optional<Eigen::Vector3d> vehicle_frame;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--cases" && i + 1 < argc) cases_file = argv[++i];
@@ -272,9 +304,12 @@ int main(int argc, char** argv) {
       i += 2;
     } else if (a == "--guess-no-translation" && i + 1 < argc) {
       guess = Guess{std::atof(argv[++i]), 0.0, true};
+    } else if (a == "--vehicle-frame" && i + 3 < argc) {
+      vehicle_frame = Eigen::Vector3d(std::atof(argv[i + 1]), std::atof(argv[i + 2]), std::atof(argv[i + 3]));
+      i += 3;
     } else {
       std::fprintf(stderr, "usage: accuracy [--cases FILE] [--data DIR] [--short] [--no-real] [--ablation] [--guess DEG METRES] "
-                           "[--guess-no-translation DEG] [--image-sweep] [--work DIR]\n");
+                           "[--guess-no-translation DEG] [--image-sweep] [--vehicle-frame X Y Z] [--work DIR]\n");
       return 2;
     }
   }
@@ -299,6 +334,15 @@ int main(int argc, char** argv) {
     cases.insert(cases.end(), pairs.begin(), pairs.end());
   }
 
+  if (vehicle_frame) {
+    std::printf("clouds in a vehicle frame, the LiDAR at [%.2f %.2f %.2f] m\n", vehicle_frame->x(), vehicle_frame->y(),
+                vehicle_frame->z());
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      const fs::path dir = work / ("vehicle_" + std::to_string(k));
+      fs::create_directories(dir);
+      cases[k] = inVehicleFrame(cases[k], *vehicle_frame, dir);
+    }
+  }
   if (guess && guess->zero_translation) std::printf("initial guess: ground truth %.1f deg off, translation 0\n", guess->degrees);
   else if (guess) std::printf("initial guess: ground truth %.1f deg and %.2f m off\n", guess->degrees, guess->metres);
   std::printf("%-46s %8s %9s %7s %7s %7s %7s %8s  %s\n", "case", "rot_deg", "trans_cm", "sd_deg", "sd_cm", "nre_px",

@@ -38,6 +38,7 @@ struct CalibrateArgs {
   bool no_distribution_weights = false, local_map = false;
   int threads = 0, image_sweep = -1, max_working_width = CalibrationOptions{}.max_working_width_px;
   double min_range = 0.5, max_range = 120.0;
+  std::vector<double> lidar_position;
   BagInputOptions bag;
 };
 
@@ -78,6 +79,7 @@ void writeInputs(const std::filesystem::path& path, const CalibrateArgs& args) {
   nlohmann::json j{{"clouds", args.clouds}, {"image", args.image}, {"camera", args.camera}};
   if (!args.pairs.empty()) j["pairs"] = args.pairs;
   if (!args.initial.empty()) j["initial"] = args.initial;
+  if (!args.lidar_position.empty()) j["lidar_position_m"] = args.lidar_position;
   j["distribution_weights"] = !args.no_distribution_weights;
   j["matcher"] = args.matcher;
   j["min_range_m"] = args.min_range;
@@ -149,6 +151,8 @@ void run(const CalibrateArgs& args) {
   options.max_working_width_px = args.max_working_width;
   options.matcher = matcher;
   if (!args.initial.empty()) options.initial = readExtrinsic(args.initial);
+  if (!args.lidar_position.empty())
+    options.lidar_position = Eigen::Vector3d(args.lidar_position[0], args.lidar_position[1], args.lidar_position[2]);
   Progress progress;
   options.progress = [&](const std::string& stage, double fraction) { progress.update(stage, fraction); };
 
@@ -225,6 +229,12 @@ void addCalibrateCommand(CLI::App& app) {
   cmd->add_option("--bin-fields", args->bin_fields,
                   "Field layout of raw float32 .bin clouds, e.g. x,y,z,intensity,ring ('_' skips a float); default "
                   "KITTI's x,y,z,intensity");
+  cmd->add_option("--lidar-position", args->lidar_position,
+                  "X,Y,Z: where the LiDAR sits in the clouds' frame (m), for clouds stored in a vehicle's frame; the "
+                  "search looks from there and the result stays in the clouds' frame. Default: found from a spinning "
+                  "LiDAR's rings when they show it away from the origin (0,0,0 turns that off)")
+      ->expected(3)
+      ->delimiter(',');
   cmd->add_option("--min-range", args->min_range, "Ignore points nearer than this (m)")->capture_default_str();
   cmd->add_option("--max-range", args->max_range, "Ignore points farther than this (m)")->capture_default_str();
   cmd->add_option("--max-working-width", args->max_working_width,

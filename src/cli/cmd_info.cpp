@@ -14,6 +14,7 @@
 #include "raves/bag/bag_reader.hpp"
 #include "raves/core/error.hpp"
 #include "raves/core/transform.hpp"
+#include "raves/features/sensor_origin.hpp"
 #include "raves/io/camera_io.hpp"
 #include "raves/io/extrinsic_io.hpp"
 #include "raves/io/image_io.hpp"
@@ -91,6 +92,10 @@ void printCloud(const std::string& path, const InfoOptions& options) {
                      azimuthCoverageDeg(azimuth), *el_lo, *el_hi);
   }
   std::cout << fmt("  centroid: %.3f m from the origin\n", centroid.norm());
+  if (const auto lidar = offsetSpinningOrigin(cloud))
+    std::cout << fmt("  spinning LiDAR at [%.2f %.2f %.2f] m, not at the origin (a vehicle frame?): calibrate looks "
+                     "from there\n",
+                     lidar->x(), lidar->y(), lidar->z());
   if (cloud.hasIntensity()) {
     const auto [i_lo, i_hi] = std::minmax_element(cloud.intensity.begin(), cloud.intensity.end());
     const char* hint = *i_hi <= 0.f   ? "all zero: no usable intensity"

@@ -7,6 +7,7 @@
 #include "raves/io/camera_io.hpp"
 #include "raves/io/extrinsic_io.hpp"
 #include "raves/io/point_cloud_io.hpp"
+#include "raves/sim/simulation.hpp"
 #include "test_support.hpp"
 
 using namespace raves;
@@ -56,4 +57,20 @@ TEST(CliInfo, ErrorsAreOneLineAndNonZero) {
   const CliRun fields = runCli("info --bin-fields x,y,q " + (dir / "odd.bin").string());
   EXPECT_NE(fields.exit_code, 0);
   EXPECT_TRUE(contains(fields.output, "--bin-fields: unknown field 'q'")) << fields.output;
+}
+
+TEST(CliInfo, SaysWhereASpinningLidarSitsWhenNotAtTheOrigin) {
+  const auto dir = test::scratchDir();
+  sim::SimulationOptions o;
+  o.seed = 3;
+  o.lidar = sim::LidarKind::Vlp16;
+  PointCloud sweep = sim::simulate(o).clouds.front();
+  writePcd(dir / "sensor.pcd", sweep);
+  for (Eigen::Vector3f& p : sweep.points) p += Eigen::Vector3f(1.2f, -0.4f, 1.8f);
+  writePcd(dir / "vehicle.pcd", sweep);
+  const CliRun at_sensor = runCli("info " + (dir / "sensor.pcd").string());
+  EXPECT_FALSE(contains(at_sensor.output, "spinning LiDAR at")) << at_sensor.output;
+  const CliRun in_vehicle = runCli("info " + (dir / "vehicle.pcd").string());
+  EXPECT_TRUE(contains(in_vehicle.output, "spinning LiDAR at [1.20 -0.40 1.80] m, not at the origin"))
+      << in_vehicle.output;
 }

@@ -118,3 +118,24 @@ TEST(Calibrate, ASpinningSweepInAVehicleFrameIsCalibratedFromItsSensor) {
   EXPECT_NEAR(r.statistics.at("lidar_origin_z_m"), 1.8, 0.01);
   EXPECT_FALSE(r.warnings.empty());
 }
+
+TEST(Calibrate, AGivenLidarPositionPlacesASolidStateCloudInAVehicleFrame) {
+  // A Livox-like cloud has no rings to find its sensor from: the user says where it sits.
+  const sim::SimulatedCase c = simulatedStreet();
+  const Eigen::Vector3d lidar_position(2.1, 0.3, 1.5);
+  PointCloud in_vehicle = c.clouds.front();
+  for (Eigen::Vector3f& p : in_vehicle.points) p += lidar_position.cast<float>();
+  Eigen::Isometry3d lidar_in_vehicle = Eigen::Isometry3d::Identity();
+  lidar_in_vehicle.translation() = lidar_position;
+  const Eigen::Isometry3d truth = c.T_camera_lidar * lidar_in_vehicle.inverse();
+  CalibrationOptions options;
+  options.initial = turnedTwoDegrees(truth);
+  options.lidar_position = lidar_position;
+  const CalibrationResult r = calibrate(in_vehicle, c.image, *c.camera, options);
+  const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * truth.rotation().transpose());
+  const double centre_error = (r.T_camera_lidar.inverse().translation() - truth.inverse().translation()).norm();
+  std::printf("with the LiDAR's position given: %.3f deg, %.1f cm\n", rotation_error, 100 * centre_error);
+  EXPECT_LT(rotation_error, 0.5);
+  EXPECT_LT(centre_error, 0.05);
+  EXPECT_NEAR(r.statistics.at("lidar_origin_x_m"), 2.1, 1e-9);
+}

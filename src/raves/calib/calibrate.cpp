@@ -456,11 +456,12 @@ CalibrationResult calibrate(const PointCloud& cloud, const ImageU8& image, const
 
 CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const CameraModel& camera,
                             const CalibrationOptions& options, CalibrationDiagnostics* diagnostics) {
-  // Clouds of a spinning LiDAR stored in another frame (a vehicle's) are calibrated from the sensor, found from
-  // the first pair whose rings show it away from the origin, and the result is given in the clouds' frame.
-  std::optional<Eigen::Vector3d> origin;
+  // Clouds stored in another frame (a vehicle's) are calibrated from the LiDAR, as given or found from the first
+  // pair whose rings show a spinning LiDAR away from the origin, and the result is given in the clouds' frame.
+  std::optional<Eigen::Vector3d> origin = options.lidar_position;
+  const bool found = !origin;
   for (std::size_t i = 0; i < pairs.size() && !origin; ++i) origin = offsetSpinningOrigin(*pairs[i].cloud);
-  if (!origin) return calibrateAtWorkingSize(pairs, camera, options, diagnostics);
+  if (!origin || origin->isZero()) return calibrateAtWorkingSize(pairs, camera, options, diagnostics);
   Eigen::Isometry3d sensor_in_cloud = Eigen::Isometry3d::Identity();
   sensor_in_cloud.translation() = *origin;
   std::vector<PointCloud> centred(pairs.size());
@@ -477,10 +478,11 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   result.T_camera_lidar = result.T_camera_lidar * sensor_in_cloud.inverse();
   if (diagnostics) diagnostics->T_initial = diagnostics->T_initial * sensor_in_cloud.inverse();
   for (int k = 0; k < 3; ++k) result.statistics[std::string("lidar_origin_") + "xyz"[k] + "_m"] = (*origin)[k];
-  result.warnings.push_back(fmt::format(
-      "the cloud's frame is not the LiDAR's: its rings meet {:.2f} m from the origin, at [{:.2f} {:.2f} {:.2f}] m "
-      "(a vehicle frame?); calibrated from there, reported in the cloud's frame",
-      origin->norm(), origin->x(), origin->y(), origin->z()));
+  if (found)
+    result.warnings.push_back(fmt::format(
+        "the cloud's frame is not the LiDAR's: its rings meet {:.2f} m from the origin, at [{:.2f} {:.2f} {:.2f}] m "
+        "(a vehicle frame?); calibrated from there, reported in the cloud's frame (--lidar-position sets it)",
+        origin->norm(), origin->x(), origin->y(), origin->z()));
   return result;
 }
 

@@ -22,6 +22,10 @@ struct CalibrationOptions {
   /// A rough guess (e.g. from CAD); trusted to within `initial_radius_deg` and 1 m, no more.
   std::optional<Eigen::Isometry3d> initial;
   double initial_radius_deg = 25.0;
+  /// Where the LiDAR sits in the clouds' frame, for clouds stored in another frame (a vehicle's); the search
+  /// and the LiDAR's own views look from there and the result stays in the clouds' frame. Unset: found from a
+  /// spinning LiDAR's rings (sensor_origin.hpp), else the origin.
+  std::optional<Eigen::Vector3d> lidar_position;
   bool distribution_weights = true;  ///< off: the paper's ablation, every feature weighs the same
   double min_range_m = 0.5;
   double max_range_m = 120.0;
