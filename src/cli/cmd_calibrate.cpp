@@ -16,6 +16,7 @@
 #include "progress.hpp"
 #include "raves/calib/calibrate.hpp"
 #include "raves/core/error.hpp"
+#include "raves/features/sensor_origin.hpp"
 #include "raves/io/calibration_io.hpp"
 #include "raves/io/camera_io.hpp"
 #include "raves/io/extrinsic_io.hpp"
@@ -42,21 +43,30 @@ struct CalibrateArgs {
   BagInputOptions bag;
 };
 
-// Several clouds: the scans of a static rig (accumulated) or, with --local-map, the sweeps of a moving one.
-PointCloud loadEvidence(const std::vector<std::string>& cloud_arguments, const CalibrateArgs& args,
-                        const CloudReadOptions& read) {
-  const std::vector<PointCloud> clouds = readClouds(expandCloudArguments(cloud_arguments), read);
-  if (!args.local_map) return accumulateScans(clouds);
-  mapping::LocalMapOptions options;
-  if (args.image_sweep >= 0) options.reference_sweep = args.image_sweep;
-  return buildMap(clouds, options).cloud;
-}
-
 // One view of the rig: the cloud and the image taken with it.
 struct View {
   PointCloud cloud;
   ImageU8 image;
+  /// Where a spinning LiDAR sits in the frame of merged clouds, when their first one shows it away from the
+  /// origin: the merged cloud no longer shows it (sensor_origin.hpp).
+  std::optional<Eigen::Vector3d> lidar_position;
 };
+
+// Several clouds: the scans of a static rig (accumulated) or, with --local-map, the sweeps of a moving one.
+View loadEvidence(const std::vector<std::string>& cloud_arguments, const CalibrateArgs& args,
+                  const CloudReadOptions& read) {
+  const std::vector<PointCloud> clouds = readClouds(expandCloudArguments(cloud_arguments), read);
+  View view;
+  if (clouds.size() > 1) view.lidar_position = offsetSpinningOrigin(clouds.front());
+  if (!args.local_map) {
+    view.cloud = accumulateScans(clouds);
+  } else {
+    mapping::LocalMapOptions options;
+    if (args.image_sweep >= 0) options.reference_sweep = args.image_sweep;
+    view.cloud = buildMap(clouds, options).cloud;
+  }
+  return view;
+}
 
 // A --pair argument, CLOUD,IMAGE: split at the last comma (the cloud may be a glob or directory).
 std::pair<std::string, std::string> splitPair(const std::string& argument) {
@@ -127,7 +137,7 @@ void run(const CalibrateArgs& args) {
     BagInputOptions bag = args.bag;
     bag.camera_file = args.camera;
     CalibrationInputs inputs = loadBagInputs(bag);
-    views.push_back({std::move(inputs.cloud), std::move(inputs.image)});
+    views.push_back({std::move(inputs.cloud), std::move(inputs.image), std::nullopt});
     camera = std::move(inputs.camera);
   } else {
     if ((args.pairs.empty() && (args.clouds.empty() || args.image.empty())) || args.camera.empty())
@@ -135,11 +145,13 @@ void run(const CalibrateArgs& args) {
     CloudReadOptions read;
     if (!args.bin_fields.empty()) read.bin_fields = parseBinFields(args.bin_fields);
     if (args.pairs.empty()) {
-      views.push_back({loadEvidence(args.clouds, args, read), loadImage(args.image, args, camera)});
+      views.push_back(loadEvidence(args.clouds, args, read));
+      views.back().image = loadImage(args.image, args, camera);
     } else {
       for (const std::string& pair : args.pairs) {
         const auto [cloud, image] = splitPair(pair);
-        views.push_back({loadEvidence({cloud}, args, read), loadImage(image, args, camera)});
+        views.push_back(loadEvidence({cloud}, args, read));
+        views.back().image = loadImage(image, args, camera);
       }
     }
   }
@@ -153,6 +165,13 @@ void run(const CalibrateArgs& args) {
   if (!args.initial.empty()) options.initial = readExtrinsic(args.initial);
   if (!args.lidar_position.empty())
     options.lidar_position = Eigen::Vector3d(args.lidar_position[0], args.lidar_position[1], args.lidar_position[2]);
+  for (const View& view : views)
+    if (!options.lidar_position && view.lidar_position) {
+      options.lidar_position = view.lidar_position;
+      spdlog::info("the clouds' LiDAR sits at [{:.2f} {:.2f} {:.2f}] m in their frame (a vehicle frame?): calibrated "
+                   "from there, reported in their frame",
+                   view.lidar_position->x(), view.lidar_position->y(), view.lidar_position->z());
+    }
   Progress progress;
   options.progress = [&](const std::string& stage, double fraction) { progress.update(stage, fraction); };
 

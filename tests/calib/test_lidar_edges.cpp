@@ -36,16 +36,29 @@ TEST(LidarEdges, SpinningSweepsAreJudgedByTheirRingEdgesAlone) {
   EXPECT_EQ(edges.groups().size(), 3u);
 }
 
-// Two sweeps merged (a static rig's accumulation: every ring sampled twice at the same azimuths) are a dense
-// cloud, not a scan: no ring edges, and intensity edges as for any accumulation.
-TEST(LidarEdges, MergedSweepsHaveNoRingEdges) {
-  const sim::SimulatedCase c = simulated(sim::LidarKind::Hdl64);
-  PointCloud merged = c.clouds.front();
-  merged.append(c.clouds.front());
-  const LidarEdges edges = extractLidarEdges(merged);
-  EXPECT_EQ(edges.ring.size(), 0u);
-  EXPECT_GT(edges.intensity.size(), 0u);
-  EXPECT_EQ(edges.scoring().size(), edges.all().size());
+// Two sweeps merged: from one viewpoint (a rig that stood still) every ring stays a ring, and its edges judge as
+// in one sweep; from two (a moving rig's map) the rings no longer meet in one cone apex: a dense cloud, with no
+// ring edges and intensity edges as for any accumulation.
+TEST(LidarEdges, MergedSweepsKeepRingEdgesOnlyFromOneViewpoint) {
+  sim::SimulationOptions o;
+  o.seed = 5;
+  o.lidar = sim::LidarKind::Hdl64;
+  o.frames = 2;
+  const sim::SimulatedCase c = sim::simulate(o);
+  PointCloud still = c.clouds[0];
+  still.append(c.clouds[1]);
+  const LidarEdges from_one = extractLidarEdges(still);
+  EXPECT_GT(from_one.ring.size(), 100u);
+  EXPECT_EQ(from_one.intensity.size(), 0u);
+
+  PointCloud moved = c.clouds.front();
+  for (Eigen::Vector3f& p : moved.points) p += Eigen::Vector3f(1.0f, 0.3f, 0.0f);
+  PointCloud two_viewpoints = c.clouds.front();
+  two_viewpoints.append(moved);
+  const LidarEdges from_two = extractLidarEdges(two_viewpoints);
+  EXPECT_EQ(from_two.ring.size(), 0u);
+  EXPECT_GT(from_two.intensity.size(), 0u);
+  EXPECT_EQ(from_two.scoring().size(), from_two.all().size());
 }
 
 TEST(LidarEdges, SolidStateCloudsAreJudgedByEveryEdge) {

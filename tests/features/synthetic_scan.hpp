@@ -110,7 +110,8 @@ inline PointCloud denseScan(const BoxScene& scene, std::size_t n, float noise_si
 /// Spinning sweep: one ring per elevation (degrees), azimuth step in degrees over 360, with ring indices.
 /// Points are in the sensor frame, in scan order (ring by ring, azimuth increasing).
 inline PointCloud spinningScan(const BoxScene& scene, const std::vector<float>& elevations_deg, float azimuth_step_deg,
-                               float noise_sigma = 0.01f, std::uint32_t seed = 2, bool with_ring = true) {
+                               float noise_sigma = 0.01f, std::uint32_t seed = 2, bool with_ring = true,
+                               float azimuth_offset_deg = 0.0f) {
   std::mt19937 gen(seed);
   std::normal_distribution<float> noise(0.0f, noise_sigma);
   PointCloud cloud;
@@ -119,7 +120,7 @@ inline PointCloud spinningScan(const BoxScene& scene, const std::vector<float>& 
   for (std::size_t r = 0; r < elevations_deg.size(); ++r) {
     const float e = elevations_deg[r] * kDeg;
     for (int s = 0; s < steps; ++s) {
-      const float a = (-180.0f + s * azimuth_step_deg) * kDeg;
+      const float a = (-180.0f + azimuth_offset_deg + s * azimuth_step_deg) * kDeg;
       const Eigen::Vector3f d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
       const auto range = scene.cast(d, 80.0f);
       if (!range) continue;

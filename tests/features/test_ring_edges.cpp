@@ -86,6 +86,25 @@ TEST(RingEdges, WorksWithoutARingChannelAndOnShuffledPoints) {
   EXPECT_EQ(c.discontinuities, a.discontinuities);
 }
 
+// Three scans of a rig that stood still, merged, each firing a little later than the last: most gaps along a ring
+// are then a fraction of its step, between one scan's point and the next's. Taken as a high quantile of the gaps,
+// the ring's step is still the scan's and the silhouettes are found about as often as in one scan; taken as their
+// median, a fraction of it, it leaves few neighbours (no edge at all on a simulated map of three still sweeps).
+TEST(RingEdges, MergedScansOfAStillRigKeepTheirDiscontinuities) {
+  const auto scene = test::sparseBoxScene();
+  const PointCloud one = test::spinningScan(scene, test::vlp16Elevations(), 0.2f, 0.01f, 2);
+  PointCloud merged = one;
+  merged.append(test::spinningScan(scene, test::vlp16Elevations(), 0.2f, 0.01f, 3, true, 0.01f));
+  merged.append(test::spinningScan(scene, test::vlp16Elevations(), 0.2f, 0.01f, 4, true, 0.02f));
+  RingEdgeOptions still;
+  still.step_quantile = 0.9f;
+  const RingEdges single = extractRingEdges(one), all = extractRingEdges(merged, still);
+  ASSERT_GT(single.discontinuities, 10u);
+  EXPECT_GE(all.discontinuities, single.discontinuities * 4 / 5);
+  EXPECT_LE(all.discontinuities, 4 * single.discontinuities);
+  EXPECT_LT(extractRingEdges(merged).discontinuities, all.discontinuities);
+}
+
 TEST(RingEstimation, RecoversTheBeamsByScanOrderAndByElevation) {
   const test::BoxScene scene;
   const PointCloud cloud = test::spinningScan(scene, test::hdl64Elevations(), 0.17f, 0.01f, 3);

@@ -8,6 +8,7 @@
 #include "raves/features/intensity_edges.hpp"
 #include "raves/features/ring_edges.hpp"
 #include "raves/features/ring_estimation.hpp"
+#include "raves/features/sensor_origin.hpp"
 
 namespace raves {
 
@@ -58,6 +59,19 @@ bool looksLikeOneSweep(const PointCloud& cloud) {
   return short_fractions[short_fractions.size() / 2] < 0.3f;
 }
 
+// Whether the rings' cones meet at the origin (sensor_origin.hpp): one viewpoint, as in one sweep or scans of a
+// rig that stood still, and unlike a moving rig's local map (1.8-2.4 deg of scatter about the best cones on
+// simulated ones, 0.0-0.2 deg for sweeps).
+bool ringsSeenFromTheOrigin(const PointCloud& cloud) {
+  const SensorOriginOptions options;
+  const auto fit = fitSpinningOrigin(cloud, options);
+  return fit && fit->scatter_deg < options.max_scatter_deg && fit->position.norm() < options.min_offset_m;
+}
+
+// Fewer ring edges than this along the rings of merged scans: their order along the rings is lost (a local map
+// of a rig that stood still keeps no ring channel), and they are treated as a dense cloud.
+constexpr std::size_t kMinRingEdges = 200;
+
 void append(EdgeCloud& out, const std::vector<EdgePoint3D>& edges) {
   for (const auto& e : edges) {
     if (e.kind == EdgeKind::Shadow) continue;
@@ -85,16 +99,28 @@ std::vector<EdgeGroup> LidarEdges::groups() const {
 
 LidarEdges extractLidarEdges(const PointCloud& cloud) {
   LidarEdges edges;
-  // A local map of a spinning LiDAR sees all around too, but is dense: it is treated as an accumulation.
-  const bool one_sweep = looksSpinning(cloud) && looksLikeOneSweep(cloud);
+  // A local map of a spinning LiDAR sees all around too, but is dense: it is treated as an accumulation. Scans of
+  // a rig that stood still are not when their rings stay rings, seen from one point, with ring edges along them
+  // (measured on a simulated HDL-64 outdoor scene from a 2-degree guess, two scans merged: 0.11 deg / 2.4 cm as
+  // one sweep, 3.4 deg / 38 cm as a dense cloud; one scan alone 0.14 deg / 2.0 cm; with no guess, three still
+  // sweeps of seeds 7100-7108: 2 of 9 right instead of none).
+  bool one_sweep = looksSpinning(cloud) && looksLikeOneSweep(cloud);
+  if (looksSpinning(cloud) && !one_sweep && ringsSeenFromTheOrigin(cloud)) {
+    RingEdgeOptions merged;
+    merged.step_quantile = 0.9f;
+    std::vector<EdgePoint3D> along_rings = extractRingEdges(cloud, merged).edges;
+    one_sweep = along_rings.size() >= kMinRingEdges;
+    if (one_sweep) append(edges.ring, along_rings);
+  } else if (one_sweep) {
+    append(edges.ring, extractRingEdges(cloud).edges);
+  }
   DepthEdgeOptions depth;
   // Dense (solid-state, accumulated) clouds fill small voxels; large voxels then only add false creases on
   // curved surfaces. Single spinning sweeps need them to gather enough points.
   if (!one_sweep) depth.voxel_sizes = {0.5f, 1.0f};
   append(edges.depth, extractDepthEdges(cloud, depth));
   // A single spinning sweep renders as stripes of rings, whose edges are scan lines, not texture.
-  if (one_sweep) append(edges.ring, extractRingEdges(cloud).edges);
-  else append(edges.intensity, extractIntensityEdges(cloud));
+  if (!one_sweep) append(edges.intensity, extractIntensityEdges(cloud));
   return edges;
 }
 

@@ -45,8 +45,9 @@ std::vector<Candidate> ringCandidates(const PointCloud& cloud, const std::vector
   for (std::size_t k = 0; k < m; ++k) id[k] = members[order[k]], a[k] = az[order[k]], r[k] = range[order[k]];
   std::vector<float> steps;
   for (std::size_t k = 0; k + 1 < m; ++k) steps.push_back(a[k + 1] - a[k]);
-  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-  const float step = std::max(steps[steps.size() / 2], 1e-5f);
+  const auto at = steps.begin() + std::min(steps.size() - 1, std::size_t(o.step_quantile * float(steps.size())));
+  std::nth_element(steps.begin(), at, steps.end());
+  const float step = std::max(*at, 1e-5f);
   const float maxGap = o.max_gap_steps * step;
   // Neighbour of k in direction dir (+1 / -1), or -1 when beyond a gap; the ring closes over 360 degrees.
   auto neighbour = [&](std::size_t k, int dir) -> long {

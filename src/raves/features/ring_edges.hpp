@@ -18,9 +18,13 @@ struct RingEdgeOptions {
   /// more than ~2 degrees stays continuous; 0.2 m is well above the range noise.
   float jump_ratio = 0.1f;
   float min_jump = 0.2f;
-  /// Neighbours farther apart in azimuth than this many times the ring's median azimuth step are not
-  /// neighbours (a missing return, e.g. sky or glass, in between).
+  /// Neighbours farther apart in azimuth than this many times the ring's azimuth step are not neighbours (a
+  /// missing return, e.g. sky or glass, in between).
   float max_gap_steps = 4.0f;
+  /// The ring's step is this quantile of its gaps between azimuth neighbours: the median for one sweep; for
+  /// scans of a rig that stood still, merged, whose points fall between each other's (most gaps a fraction of
+  /// the step), a high one (0.9), which their interleaving does not shrink.
+  float step_quantile = 0.5f;
   /// The near point must have a continuous neighbour on its own side (rejects isolated returns and the
   /// mixed "veil" points LiDARs produce between a foreground edge and the background).
   bool require_near_support = true;
