@@ -55,9 +55,15 @@ struct View {
 // Several clouds: the scans of a static rig (accumulated) or, with --local-map, the sweeps of a moving one.
 View loadEvidence(const std::vector<std::string>& cloud_arguments, const CalibrateArgs& args,
                   const CloudReadOptions& read) {
-  const std::vector<PointCloud> clouds = readClouds(expandCloudArguments(cloud_arguments), read);
+  std::vector<PointCloud> clouds = readClouds(expandCloudArguments(cloud_arguments), read);
   View view;
   if (clouds.size() > 1) view.lidar_position = offsetSpinningOrigin(clouds.front());
+  // Merged as seen from the LiDAR, whose rays vote out what moved, and put back in the clouds' frame.
+  auto move = [&](PointCloud& cloud, float sign) {
+    if (view.lidar_position)
+      for (Eigen::Vector3f& p : cloud.points) p += sign * view.lidar_position->cast<float>();
+  };
+  for (PointCloud& cloud : clouds) move(cloud, -1.0f);
   if (!args.local_map) {
     view.cloud = accumulateScans(clouds);
   } else {
@@ -65,6 +71,7 @@ View loadEvidence(const std::vector<std::string>& cloud_arguments, const Calibra
     if (args.image_sweep >= 0) options.reference_sweep = args.image_sweep;
     view.cloud = buildMap(clouds, options).cloud;
   }
+  move(view.cloud, 1.0f);
   return view;
 }
 

@@ -1,5 +1,6 @@
-// `calibrate` on scans of a static spinning LiDAR stored in a vehicle's frame: the scans are merged, the LiDAR is
-// found from the first one (the merged cloud no longer shows it), and the result comes back in the vehicle frame.
+// `calibrate` on scans of a static spinning LiDAR stored in a vehicle's frame: the LiDAR is found from the first
+// scan (the merged cloud no longer shows it), the scans are merged as seen from it, and the result comes back in
+// the vehicle frame (measured: 0.108 deg / 2.4 cm, as for the same scans left in the LiDAR's frame).
 #include <gtest/gtest.h>
 
 #include <filesystem>
