@@ -183,7 +183,7 @@ Case inVehicleFrame(Case c, const Eigen::Vector3d& lidar_position, const fs::pat
   }
   for (std::size_t k = 0; k < c.clouds.size(); ++k) {
     raves::PointCloud cloud = raves::readPointCloud(c.clouds[k], read);
-    for (Eigen::Vector3f& p : cloud.points) p += lidar_position.cast<float>();
+    raves::translate(cloud, lidar_position);
     c.clouds[k] = (dir / ("cloud_in_vehicle_" + std::to_string(k) + ".pcd")).string();
     raves::writePcd(c.clouds[k], cloud);
   }

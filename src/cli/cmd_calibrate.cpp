@@ -59,11 +59,8 @@ View loadEvidence(const std::vector<std::string>& cloud_arguments, const Calibra
   View view;
   if (clouds.size() > 1) view.lidar_position = offsetSpinningOrigin(clouds.front());
   // Merged as seen from the LiDAR, whose rays vote out what moved, and put back in the clouds' frame.
-  auto move = [&](PointCloud& cloud, float sign) {
-    if (view.lidar_position)
-      for (Eigen::Vector3f& p : cloud.points) p += sign * view.lidar_position->cast<float>();
-  };
-  for (PointCloud& cloud : clouds) move(cloud, -1.0f);
+  const Eigen::Vector3d offset = view.lidar_position.value_or(Eigen::Vector3d::Zero());
+  for (PointCloud& cloud : clouds) translate(cloud, -offset);
   if (!args.local_map) {
     view.cloud = accumulateScans(clouds);
   } else {
@@ -71,7 +68,7 @@ View loadEvidence(const std::vector<std::string>& cloud_arguments, const Calibra
     if (args.image_sweep >= 0) options.reference_sweep = args.image_sweep;
     view.cloud = buildMap(clouds, options).cloud;
   }
-  move(view.cloud, 1.0f);
+  translate(view.cloud, offset);
   return view;
 }
 

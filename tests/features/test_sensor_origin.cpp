@@ -15,7 +15,7 @@ namespace {
 const Eigen::Vector3d kVehicleOffset(1.2, -0.4, 1.8);  // a roof mount seen from a rear-axle frame
 
 PointCloud moved(PointCloud cloud, const Eigen::Vector3d& by) {
-  for (Eigen::Vector3f& p : cloud.points) p += by.cast<float>();
+  translate(cloud, by);
   return cloud;
 }
 

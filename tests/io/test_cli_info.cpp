@@ -66,7 +66,7 @@ TEST(CliInfo, SaysWhereASpinningLidarSitsWhenNotAtTheOrigin) {
   o.lidar = sim::LidarKind::Vlp16;
   PointCloud sweep = sim::simulate(o).clouds.front();
   writePcd(dir / "sensor.pcd", sweep);
-  for (Eigen::Vector3f& p : sweep.points) p += Eigen::Vector3f(1.2f, -0.4f, 1.8f);
+  translate(sweep, Eigen::Vector3d(1.2, -0.4, 1.8));
   writePcd(dir / "vehicle.pcd", sweep);
   const CliRun at_sensor = runCli("info " + (dir / "sensor.pcd").string());
   EXPECT_FALSE(contains(at_sensor.output, "spinning LiDAR at")) << at_sensor.output;

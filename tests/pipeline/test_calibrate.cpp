@@ -92,6 +92,30 @@ TEST(Calibrate, AWideImageIsCalibratedAtTheWorkingWidthAndReportedInItsOwnPixels
   EXPECT_GT(max_x, 0.6 * c.camera->width());
 }
 
+namespace {
+
+// A case as a recording in a vehicle's frame holds it, the LiDAR at `lidar_position`: the cloud moved there and
+// the ground truth camera-from-vehicle.
+struct InVehicleFrame {
+  PointCloud cloud;
+  Eigen::Isometry3d truth;
+};
+
+InVehicleFrame inVehicleFrame(const sim::SimulatedCase& c, const Eigen::Vector3d& lidar_position) {
+  InVehicleFrame moved{c.clouds.front(), c.T_camera_lidar};
+  translate(moved.cloud, lidar_position);
+  moved.truth.translation() -= moved.truth.rotation() * lidar_position;
+  return moved;
+}
+
+// Rotation error (deg) and camera-centre error (m) of a result.
+std::pair<double, double> errors(const CalibrationResult& r, const Eigen::Isometry3d& truth) {
+  return {rotationAngleDeg(r.T_camera_lidar.rotation() * truth.rotation().transpose()),
+          (r.T_camera_lidar.inverse().translation() - truth.inverse().translation()).norm()};
+}
+
+}  // namespace
+
 TEST(Calibrate, ASpinningSweepInAVehicleFrameIsCalibratedFromItsSensor) {
   sim::SimulationOptions o;
   o.seed = 7103;
@@ -99,17 +123,12 @@ TEST(Calibrate, ASpinningSweepInAVehicleFrameIsCalibratedFromItsSensor) {
   o.lidar = sim::LidarKind::Hdl64;
   o.random_extrinsic = true;
   const sim::SimulatedCase c = sim::simulate(o);
-  // The sweep as a recording in a rear-axle frame holds it: the LiDAR 1.2 m forward and 1.8 m up.
-  Eigen::Isometry3d lidar_in_vehicle = Eigen::Isometry3d::Identity();
-  lidar_in_vehicle.translation() = Eigen::Vector3d(1.2, -0.4, 1.8);
-  PointCloud in_vehicle = c.clouds.front();
-  for (Eigen::Vector3f& p : in_vehicle.points) p = (lidar_in_vehicle * p.cast<double>()).cast<float>();
-  const Eigen::Isometry3d truth = c.T_camera_lidar * lidar_in_vehicle.inverse();
+  // A rear-axle frame: the LiDAR 1.2 m forward and 1.8 m up.
+  const InVehicleFrame moved = inVehicleFrame(c, Eigen::Vector3d(1.2, -0.4, 1.8));
   CalibrationOptions options;
-  options.initial = turnedTwoDegrees(truth);
-  const CalibrationResult r = calibrate(in_vehicle, c.image, *c.camera, options);
-  const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * truth.rotation().transpose());
-  const double centre_error = (r.T_camera_lidar.inverse().translation() - truth.inverse().translation()).norm();
+  options.initial = turnedTwoDegrees(moved.truth);
+  const CalibrationResult r = calibrate(moved.cloud, c.image, *c.camera, options);
+  const auto [rotation_error, centre_error] = errors(r, moved.truth);
   std::printf("in the vehicle frame: %.3f deg, %.1f cm\n", rotation_error, 100 * centre_error);
   EXPECT_LT(rotation_error, 0.5);
   EXPECT_LT(centre_error, 0.05);
@@ -123,17 +142,12 @@ TEST(Calibrate, AGivenLidarPositionPlacesASolidStateCloudInAVehicleFrame) {
   // A Livox-like cloud has no rings to find its sensor from: the user says where it sits.
   const sim::SimulatedCase c = simulatedStreet();
   const Eigen::Vector3d lidar_position(2.1, 0.3, 1.5);
-  PointCloud in_vehicle = c.clouds.front();
-  for (Eigen::Vector3f& p : in_vehicle.points) p += lidar_position.cast<float>();
-  Eigen::Isometry3d lidar_in_vehicle = Eigen::Isometry3d::Identity();
-  lidar_in_vehicle.translation() = lidar_position;
-  const Eigen::Isometry3d truth = c.T_camera_lidar * lidar_in_vehicle.inverse();
+  const InVehicleFrame moved = inVehicleFrame(c, lidar_position);
   CalibrationOptions options;
-  options.initial = turnedTwoDegrees(truth);
+  options.initial = turnedTwoDegrees(moved.truth);
   options.lidar_position = lidar_position;
-  const CalibrationResult r = calibrate(in_vehicle, c.image, *c.camera, options);
-  const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * truth.rotation().transpose());
-  const double centre_error = (r.T_camera_lidar.inverse().translation() - truth.inverse().translation()).norm();
+  const CalibrationResult r = calibrate(moved.cloud, c.image, *c.camera, options);
+  const auto [rotation_error, centre_error] = errors(r, moved.truth);
   std::printf("with the LiDAR's position given: %.3f deg, %.1f cm\n", rotation_error, 100 * centre_error);
   EXPECT_LT(rotation_error, 0.5);
   EXPECT_LT(centre_error, 0.05);

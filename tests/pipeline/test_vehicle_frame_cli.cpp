@@ -1,6 +1,6 @@
 // `calibrate` on scans of a static spinning LiDAR stored in a vehicle's frame: the LiDAR is found from the first
 // scan (the merged cloud no longer shows it), the scans are merged as seen from it, and the result comes back in
-// the vehicle frame (measured: 0.108 deg / 2.4 cm, as for the same scans left in the LiDAR's frame).
+// the vehicle frame (measured: 0.108 deg / 2.5 cm; 0.109 deg / 2.4 cm for the same scans left in the LiDAR's frame).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -26,7 +26,7 @@ TEST(VehicleFrameCli, MergedScansAreCalibratedFromTheirLidar) {
   std::string clouds;
   for (const char* scan : {"cloud_000.pcd", "cloud_001.pcd"}) {
     PointCloud cloud = readPointCloud(dir / "sim" / scan);
-    for (Eigen::Vector3f& p : cloud.points) p = (lidar_in_vehicle * p.cast<double>()).cast<float>();
+    translate(cloud, lidar_in_vehicle.translation());
     writePcd(dir / scan, cloud);
     clouds += " --cloud " + (dir / scan).string();
   }

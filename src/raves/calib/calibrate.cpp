@@ -468,7 +468,7 @@ CalibrationResult calibrate(const std::vector<CalibrationPair>& pairs, const Cam
   std::vector<CalibrationPair> centred_pairs;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     centred[i] = *pairs[i].cloud;
-    for (Eigen::Vector3f& p : centred[i].points) p -= origin->cast<float>();
+    translate(centred[i], -*origin);
     centred_pairs.push_back({&centred[i], pairs[i].image});
   }
   CalibrationOptions centred_options = options;

@@ -104,15 +104,16 @@ LidarEdges extractLidarEdges(const PointCloud& cloud) {
   // (measured on a simulated HDL-64 outdoor scene from a 2-degree guess, two scans merged: 0.11 deg / 2.4 cm as
   // one sweep, 3.4 deg / 38 cm as a dense cloud; one scan alone 0.14 deg / 2.0 cm; with no guess, three still
   // sweeps of seeds 7100-7108: 2 of 9 right instead of none).
-  bool one_sweep = looksSpinning(cloud) && looksLikeOneSweep(cloud);
-  if (looksSpinning(cloud) && !one_sweep && ringsSeenFromTheOrigin(cloud)) {
+  const bool spinning = looksSpinning(cloud);
+  bool one_sweep = spinning && looksLikeOneSweep(cloud);
+  if (one_sweep) {
+    append(edges.ring, extractRingEdges(cloud).edges);
+  } else if (spinning && ringsSeenFromTheOrigin(cloud)) {
     RingEdgeOptions merged;
     merged.step_quantile = 0.9f;
-    std::vector<EdgePoint3D> along_rings = extractRingEdges(cloud, merged).edges;
+    const std::vector<EdgePoint3D> along_rings = extractRingEdges(cloud, merged).edges;
     one_sweep = along_rings.size() >= kMinRingEdges;
     if (one_sweep) append(edges.ring, along_rings);
-  } else if (one_sweep) {
-    append(edges.ring, extractRingEdges(cloud).edges);
   }
   DepthEdgeOptions depth;
   // Dense (solid-state, accumulated) clouds fill small voxels; large voxels then only add false creases on

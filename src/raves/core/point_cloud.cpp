@@ -56,6 +56,11 @@ void PointCloud::checkConsistent() const {
   check(time.size(), "time");
 }
 
+void translate(PointCloud& cloud, const Eigen::Vector3d& offset) {
+  const Eigen::Vector3f by = offset.cast<float>();
+  for (Eigen::Vector3f& p : cloud.points) p += by;
+}
+
 std::size_t removeNonFinite(PointCloud& cloud) {
   std::vector<std::size_t> keep;
   keep.reserve(cloud.size());

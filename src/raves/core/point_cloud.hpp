@@ -37,6 +37,9 @@ struct PointCloud {
 /// Drops points with a non-finite coordinate or channel value; returns how many were dropped.
 std::size_t removeNonFinite(PointCloud& cloud);
 
+/// Moves every point by `offset` (e.g. from a vehicle's frame to its LiDAR's).
+void translate(PointCloud& cloud, const Eigen::Vector3d& offset);
+
 /// Axis-aligned bounds of the positions (min, max); zeros for an empty cloud.
 std::pair<Eigen::Vector3f, Eigen::Vector3f> bounds(const PointCloud& cloud);
 
