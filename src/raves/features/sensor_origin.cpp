@@ -96,7 +96,8 @@ std::vector<std::uint16_t> scanRuns(const PointCloud& cloud) {
   int current = 0;
   double previous = 0.0, travelled = 0.0;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const double azimuth = std::atan2(double(cloud.points[i].y()), double(cloud.points[i].x())) * 180.0 / std::numbers::pi;
+    const Eigen::Vector3f& p = cloud.points[i];
+    const double azimuth = std::atan2(double(p.y()), double(p.x())) * 180.0 / std::numbers::pi;
     double step = azimuth - previous;
     if (step > 180.0) step -= 360.0;
     if (step <= -180.0) step += 360.0;
