@@ -225,6 +225,10 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     for (const std::size_t i : rankJudgedPoses(poses, ranking)) ordered.push_back(std::move(list[i]));
     list = std::move(ordered);
   };
+  // Refinement may carry a candidate the guess allowed out of its trust: such a pose contradicts the guess.
+  auto dropBeyondGuess = [&](std::vector<Verified>& list) {
+    std::erase_if(list, [&](const Verified& v) { return !allowedByGuess(v.refined.T_camera_lidar, search); });
+  };
   std::vector<Verified> verified;
   for (std::size_t i = 0; i < verify_count; ++i) {
     progress("verify", double(i) / verify_count);
@@ -241,6 +245,9 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
                     verified.back().information, verified.back().refined.active);
     }
   }
+  dropBeyondGuess(verified);
+  if (verified.empty())
+    return failed(result, "every candidate refined to a pose farther from the initial guess than it is trusted");
   rank(verified);
   // The winner's camera centre swept, the rotation re-fitted at each: the best few are verified alike (measured
   // on 18 dense cases: 11 right instead of 10, 9 accepted instead of 7; a room 2.6 deg / 31 cm off ended 0.03 deg
@@ -250,6 +257,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     verified.push_back(verify(swept.T_camera_lidar, fine_only));
     verified.back().from_centre_sweep = true;
   }
+  dropBeyondGuess(verified);
   rank(verified);
   clock.lap("verify");
 
@@ -391,6 +399,8 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // Feature types refined alone from right answers on 18 simulated dense scenes ended within 0.33 deg of them;
   // on the real LCE-Calib sweeps, where the result was 1.3-2.7 deg off, 0.3-1.0 deg away.
   constexpr double kMaxSpreadDeg = 0.5, kMaxSpreadM = 0.1;
+  if (!allowedByGuess(best.refined.T_camera_lidar, search))
+    return failed(result, "the refinement ended farther from the initial guess than it is trusted");
   if (best.score_per_visible < min_score)
     return failed(result, "no candidate aligns the LiDAR edges with the image edges (best alignment " +
                               std::to_string(best.score_per_visible) + " per visible edge point)");
