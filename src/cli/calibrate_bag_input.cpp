@@ -24,7 +24,7 @@ double sweepPeriod(const std::vector<std::int64_t>& stamps) {
 
 /// The window's sweeps as one cloud: accumulated when the rig stood still, else a local map in the frame of
 /// the sweep taken with the image.
-PointCloud windowCloud(BagCalibrationInput& input) {
+PointCloud windowCloud(BagCalibrationInput& input, const Eigen::Vector3d& lidar_position) {
   std::vector<PointCloud>& sweeps = input.sweeps;
   if (sweeps.size() == 1) return std::move(sweeps.front());
   const mapping::RigMotion motion = mapping::measureRigMotion(sweeps.front(), sweeps.back());
@@ -33,14 +33,14 @@ PointCloud windowCloud(BagCalibrationInput& input) {
                                               : std::string("too far apart to register");
   if (!motion.moving) {
     spdlog::info("static rig (first and last sweep {}): accumulating {} sweeps", apart, sweeps.size());
-    return accumulateScans(sweeps);
+    return accumulateScans(std::move(sweeps), lidar_position);
   }
   spdlog::info("moving rig (first and last sweep {}): building a local map of {} sweeps in the frame of sweep {}",
                apart, sweeps.size(), input.image_sweep);
   mapping::LocalMapOptions options;
   options.reference_sweep = int(input.image_sweep);
   options.timing.period_s = sweepPeriod(input.sweep_stamps_ns);
-  return buildMap(sweeps, options).cloud;
+  return buildMap(std::move(sweeps), options, lidar_position).cloud;
 }
 
 }  // namespace
@@ -54,7 +54,9 @@ CalibrationInputs loadBagInputs(const BagInputOptions& options) {
   spdlog::info("{}: {} cloud(s) from {}, image from {}{}", options.bag, input.sweeps.size(), input.topics.lidar,
                input.topics.image, with_camera_info ? ", camera from " + input.topics.camera_info : std::string());
   spdlog::info("image - LiDAR time offset: {:+.3f} s (sweep {})", input.time_offset_s(), input.image_sweep);
-  CalibrationInputs inputs{windowCloud(input), std::move(input.image), std::move(input.camera)};
+  const std::optional<Eigen::Vector3d> lidar_position = lidarAwayFromOrigin(input.sweeps);
+  CalibrationInputs inputs{windowCloud(input, lidar_position.value_or(Eigen::Vector3d::Zero())),
+                           std::move(input.image), std::move(input.camera), lidar_position};
   spdlog::info("cloud for the calibration: {} points", inputs.cloud.size());
   if (!with_camera_info) inputs.camera = readCamera(options.camera_file, ImageSize{inputs.image.width, inputs.image.height});
   checkImageMatchesCamera(options.bag + " (" + input.topics.image + ")", {inputs.image.width, inputs.image.height},

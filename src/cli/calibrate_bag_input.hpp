@@ -1,5 +1,6 @@
 #pragma once
 // `calibrate --bag`: the cloud, image and camera taken from a recording instead of files.
+#include <Eigen/Core>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,7 @@ struct CalibrationInputs {
   PointCloud cloud;
   ImageU8 image;
   std::unique_ptr<CameraModel> camera;
+  std::optional<Eigen::Vector3d> lidar_position;  ///< where several sweeps showed their LiDAR, away from the origin
 };
 
 /// Reads the recording, logs the topics chosen and the LiDAR-image time offset; several clouds are accumulated

@@ -16,7 +16,6 @@
 #include "progress.hpp"
 #include "raves/calib/calibrate.hpp"
 #include "raves/core/error.hpp"
-#include "raves/features/sensor_origin.hpp"
 #include "raves/io/calibration_io.hpp"
 #include "raves/io/camera_io.hpp"
 #include "raves/io/extrinsic_io.hpp"
@@ -57,18 +56,15 @@ View loadEvidence(const std::vector<std::string>& cloud_arguments, const Calibra
                   const CloudReadOptions& read) {
   std::vector<PointCloud> clouds = readClouds(expandCloudArguments(cloud_arguments), read);
   View view;
-  if (clouds.size() > 1) view.lidar_position = offsetSpinningOrigin(clouds.front());
-  // Merged as seen from the LiDAR, whose rays vote out what moved, and put back in the clouds' frame.
-  const Eigen::Vector3d offset = view.lidar_position.value_or(Eigen::Vector3d::Zero());
-  for (PointCloud& cloud : clouds) translate(cloud, -offset);
+  view.lidar_position = lidarAwayFromOrigin(clouds);
+  const Eigen::Vector3d at = view.lidar_position.value_or(Eigen::Vector3d::Zero());
   if (!args.local_map) {
-    view.cloud = accumulateScans(clouds);
+    view.cloud = accumulateScans(std::move(clouds), at);
   } else {
     mapping::LocalMapOptions options;
     if (args.image_sweep >= 0) options.reference_sweep = args.image_sweep;
-    view.cloud = buildMap(clouds, options).cloud;
+    view.cloud = buildMap(std::move(clouds), options, at).cloud;
   }
-  translate(view.cloud, offset);
   return view;
 }
 
@@ -141,7 +137,7 @@ void run(const CalibrateArgs& args) {
     BagInputOptions bag = args.bag;
     bag.camera_file = args.camera;
     CalibrationInputs inputs = loadBagInputs(bag);
-    views.push_back({std::move(inputs.cloud), std::move(inputs.image), std::nullopt});
+    views.push_back({std::move(inputs.cloud), std::move(inputs.image), inputs.lidar_position});
     camera = std::move(inputs.camera);
   } else {
     if ((args.pairs.empty() && (args.clouds.empty() || args.image.empty())) || args.camera.empty())
@@ -170,12 +166,7 @@ void run(const CalibrateArgs& args) {
   if (!args.lidar_position.empty())
     options.lidar_position = Eigen::Vector3d(args.lidar_position[0], args.lidar_position[1], args.lidar_position[2]);
   for (const View& view : views)
-    if (!options.lidar_position && view.lidar_position) {
-      options.lidar_position = view.lidar_position;
-      spdlog::info("the clouds' LiDAR sits at [{:.2f} {:.2f} {:.2f}] m in their frame (a vehicle frame?): calibrated "
-                   "from there, reported in their frame",
-                   view.lidar_position->x(), view.lidar_position->y(), view.lidar_position->z());
-    }
+    if (!options.lidar_position && view.lidar_position) options.lidar_position = view.lidar_position;
   Progress progress;
   options.progress = [&](const std::string& stage, double fraction) { progress.update(stage, fraction); };
 

@@ -37,10 +37,11 @@ void run(const MapArgs& args) {
   if (!args.bin_fields.empty()) read.bin_fields = parseBinFields(args.bin_fields);
   const std::filesystem::path out = args.out;
   if (out.extension() != ".pcd" && out.extension() != ".ply") throw InputError(args.out, "the map is written as .pcd or .ply");
-  const std::vector<PointCloud> clouds = readClouds(expandCloudArguments(args.clouds), read);
+  std::vector<PointCloud> clouds = readClouds(expandCloudArguments(args.clouds), read);
+  const Eigen::Vector3d lidar_position = lidarAwayFromOrigin(clouds).value_or(Eigen::Vector3d::Zero());
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   if (args.static_rig) {
-    writeCloud(out, accumulateScans(clouds));
+    writeCloud(out, accumulateScans(std::move(clouds), lidar_position));
     spdlog::info("map written to {}", out.string());
     return;
   }
@@ -48,7 +49,7 @@ void run(const MapArgs& args) {
   if (args.image_sweep >= 0) options.reference_sweep = args.image_sweep;
   options.deskew = !args.no_deskew;
   options.timing.period_s = args.sweep_period;
-  const mapping::LocalMap map = buildMap(clouds, options);
+  const mapping::LocalMap map = buildMap(std::move(clouds), options, lidar_position);
   writeCloud(out, map.cloud);
   std::filesystem::path json = out, tum = out;
   json.replace_extension().concat("_trajectory.json");

@@ -3,21 +3,44 @@
 #include <spdlog/spdlog.h>
 
 #include "progress.hpp"
+#include "raves/features/sensor_origin.hpp"
 #include "raves/mapping/static_accumulation.hpp"
 
 namespace raves::cli {
 
-PointCloud accumulateScans(const std::vector<PointCloud>& scans) {
-  if (scans.size() == 1) return scans.front();
+namespace {
+
+void moveAll(std::vector<PointCloud>& clouds, const Eigen::Vector3d& by) {
+  for (PointCloud& cloud : clouds) translate(cloud, by);
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> lidarAwayFromOrigin(const std::vector<PointCloud>& scans) {
+  if (scans.size() < 2) return std::nullopt;
+  const std::optional<Eigen::Vector3d> position = offsetSpinningOrigin(scans.front());
+  if (position)
+    spdlog::info("the clouds' LiDAR sits at [{:.2f} {:.2f} {:.2f}] m in their frame (a vehicle frame?): merged as "
+                 "seen from there, kept in their frame",
+                 position->x(), position->y(), position->z());
+  return position;
+}
+
+PointCloud accumulateScans(std::vector<PointCloud> scans, const Eigen::Vector3d& lidar_position) {
+  if (scans.size() == 1) return std::move(scans.front());
+  moveAll(scans, -lidar_position);
   mapping::StaticAccumulation merged = mapping::accumulateStatic(scans);
   spdlog::info("accumulated {} scans: {} points, {} removed as moving", scans.size(), merged.cloud.size(), merged.removed);
+  translate(merged.cloud, lidar_position);
   return std::move(merged.cloud);
 }
 
-mapping::LocalMap buildMap(const std::vector<PointCloud>& sweeps, mapping::LocalMapOptions options) {
+mapping::LocalMap buildMap(std::vector<PointCloud> sweeps, mapping::LocalMapOptions options,
+                           const Eigen::Vector3d& lidar_position) {
   Progress progress;
   options.progress = [&](const std::string& stage, double fraction) { progress.update(stage, fraction); };
-  mapping::LocalMap map = mapping::buildLocalMap(sweeps, options);
+  moveAll(sweeps, -lidar_position);
+  mapping::LocalMap map = mapping::shifted(mapping::buildLocalMap(sweeps, options), lidar_position);
   progress.finish();
   double path = 0, rms = 0;
   for (std::size_t k = 1; k < map.trajectory.size(); ++k)

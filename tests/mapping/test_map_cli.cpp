@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "raves/core/point_cloud.hpp"
 #include "raves/io/point_cloud_io.hpp"
 #include "raves/sim/case_writer.hpp"
 #include "test_support.hpp"
@@ -70,6 +71,49 @@ TEST(MapCommand, StaticScansFromADirectory) {
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   EXPECT_TRUE(fs::exists(dir / "merged.ply"));
   EXPECT_FALSE(fs::exists(dir / "merged_trajectory.json"));
+}
+
+Eigen::Isometry3d rowMajorPose(const nlohmann::json& m) {
+  Eigen::Matrix4d M;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) M(r, c) = m[r][c];
+  return Eigen::Isometry3d(M);
+}
+
+// Sweeps stored in a vehicle's frame, without per-point times (so their phase is read from azimuths about the
+// LiDAR): the map's trajectory is the one mapped from the LiDAR itself, seen from the vehicle's origin.
+TEST(MapCommand, SweepsInAVehicleFrameAreMappedFromTheirLidar) {
+  const fs::path dir = test::scratchDir();
+  const fs::path sweeps = simulatedSequence(dir, sim::MotionKind::Walk);
+  const Eigen::Vector3d lidar_in_vehicle(1.2, -0.4, 1.8);
+  std::string own, moved;
+  for (int k = 0; k < 3; ++k) {
+    PointCloud cloud = readPointCloud(sweeps / ("cloud_00" + std::to_string(k) + ".pcd"));
+    cloud.time.clear();
+    const std::string name = "sweep_" + std::to_string(k) + ".pcd";
+    writePcd(dir / name, cloud);
+    own += " --cloud " + (dir / name).string();
+    translate(cloud, lidar_in_vehicle);
+    writePcd(dir / ("vehicle_" + name), cloud);
+    moved += " --cloud " + (dir / ("vehicle_" + name)).string();
+  }
+  ASSERT_EQ(runMap(dir, own + " --out " + (dir / "own.pcd").string()).exit_code, 0);
+  const CommandResult r = runMap(dir, moved + " --out " + (dir / "vehicle.pcd").string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  auto sweepsOf = [&](const std::string& name) {
+    std::ifstream in(dir / (name + "_trajectory.json"));
+    return nlohmann::json::parse(in)["sweeps"];
+  };
+  const nlohmann::json a = sweepsOf("own"), b = sweepsOf("vehicle");
+  Eigen::Isometry3d lidar = Eigen::Isometry3d::Identity();
+  lidar.translation() = lidar_in_vehicle;
+  for (int k = 0; k < 3; ++k)
+    for (const char* pose : {"T_map_lidar_start", "T_map_lidar_end"}) {
+      const Eigen::Isometry3d expected = lidar * rowMajorPose(a[k][pose]) * lidar.inverse();
+      const Eigen::Isometry3d got = rowMajorPose(b[k][pose]);
+      EXPECT_LT((got.translation() - expected.translation()).norm(), 0.005) << "sweep " << k << " " << pose;
+      EXPECT_LT(Eigen::AngleAxisd(got.rotation() * expected.rotation().transpose()).angle(), 1e-3);
+    }
 }
 
 TEST(MapCommand, OneLineErrors) {

@@ -105,5 +105,23 @@ TEST(LocalMap, RejectsAReferenceSweepOutOfRange) {
   EXPECT_THROW(buildLocalMap({}, {}), InputError);
 }
 
+// A vehicle frame's sweeps are mapped from their LiDAR and the map put back: every sweep's points, moved into the
+// vehicle frame, must land where they did, at the sweep's start and end (the twist) as at its middle.
+TEST(LocalMap, ShiftedMapKeepsEveryPointWhereItWas) {
+  LocalMap map;
+  map.cloud.points = {Eigen::Vector3f(1, 2, 3)};
+  SweepMotion motion;
+  motion.T_map_lidar = expSE3((Vector6d() << 0.1, -0.2, 0.3, 1.0, 0.5, -0.2).finished());
+  motion.twist << 0.02, -0.01, 0.05, 0.8, 0.1, 0.0;
+  map.trajectory = {motion};
+  const Eigen::Vector3d offset(1.2, -0.4, 1.8), p(4.0, -3.0, 0.5);  // p: a point in the LiDAR's frame
+  const LocalMap moved = shifted(map, offset);
+  const SweepMotion& m = moved.trajectory.front();
+  EXPECT_LT((m.T_map_lidar * (p + offset) - (motion.T_map_lidar * p + offset)).norm(), 1e-9);
+  EXPECT_LT((m.start() * (p + offset) - (motion.start() * p + offset)).norm(), 1e-9);
+  EXPECT_LT((m.end() * (p + offset) - (motion.end() * p + offset)).norm(), 1e-9);
+  EXPECT_LT((moved.cloud.points.front().cast<double>() - (Eigen::Vector3d(1, 2, 3) + offset)).norm(), 1e-6);
+}
+
 }  // namespace
 }  // namespace raves::mapping

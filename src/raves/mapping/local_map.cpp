@@ -168,4 +168,16 @@ LocalMap buildLocalMap(const std::vector<PointCloud>& sweeps, const LocalMapOpti
   return mapper.merge();
 }
 
+LocalMap shifted(LocalMap map, const Eigen::Vector3d& offset) {
+  translate(map.cloud, offset);
+  Eigen::Isometry3d by = Eigen::Isometry3d::Identity();
+  by.translation() = offset;
+  for (SweepMotion& motion : map.trajectory) {
+    motion.T_map_lidar = by * motion.T_map_lidar * by.inverse();
+    // The body-frame twist seen from the moved origin (its adjoint): the turn adds a velocity about it.
+    motion.twist.tail<3>() += offset.cross(motion.twist.head<3>());
+  }
+  return map;
+}
+
 }  // namespace raves::mapping

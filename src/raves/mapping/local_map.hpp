@@ -55,4 +55,9 @@ struct LocalMap {
 /// Throws InputError for no sweeps or a reference sweep out of range, and when a sweep fails to register.
 LocalMap buildLocalMap(const std::vector<PointCloud>& sweeps, const LocalMapOptions& options = {});
 
+/// The map and its trajectory in a frame whose origin is `offset` behind the map's: built from sweeps moved by
+/// -offset (a vehicle frame's clouds moved to their LiDAR), put back in their frame. Every pose is conjugated,
+/// so each sweep's points in the shifted frame land where they did.
+LocalMap shifted(LocalMap map, const Eigen::Vector3d& offset);
+
 }  // namespace raves::mapping
