@@ -61,6 +61,10 @@ TEST(Calibrate, SimulatedStreetRotationFromARoughGuessAndAnHonestStatus) {
   const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * c.T_camera_lidar.rotation().transpose());
   const double translation_error = (r.T_camera_lidar.translation() - c.T_camera_lidar.translation()).norm();
   EXPECT_LT(rotation_error, 0.5);  // measured 0.11 deg
+  // The guess is judged on the same edges: the answer, 20 times nearer the truth, aligns them better.
+  ASSERT_TRUE(r.statistics.count("initial_alignment_score"));
+  EXPECT_GT(r.statistics.at("alignment_score"), r.statistics.at("initial_alignment_score"));
+  for (const std::string& w : r.warnings) EXPECT_EQ(w.find("initial guess"), std::string::npos) << w;
   // Whatever the status says must be true: "ok" only for a result within 1 degree and 10 cm.
   if (r.ok) {
     EXPECT_LT(rotation_error, 1.0);

@@ -369,6 +369,16 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   }
   result.covariance = widen.asDiagonal() * best.refined.covariance * widen.asDiagonal();
   result.warnings = weakDirectionWarnings(*result.covariance);
+  // The guess is judged as the answer is: an answer aligning the held-out edges worse than the guess did is the
+  // search's word against the user's, and the user should hear of it.
+  if (options.initial) {
+    const double guess_score = combinedScore(held_out_fine, *options.initial);
+    result.statistics["initial_alignment_score"] = guess_score;
+    if (best.score < guess_score)
+      result.warnings.push_back(fmt::format("the result aligns the edges worse than the initial guess does ({:.4f} "
+                                            "against {:.4f}): check the guess, or calibrate with more scenes",
+                                            best.score, guess_score));
+  }
   clock.lap("uncertainty");
   if (diagnostics) {
     diagnostics->T_initial = (candidates.empty() ? matched_candidates : candidates).front().T_camera_lidar;
