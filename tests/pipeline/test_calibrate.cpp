@@ -72,6 +72,34 @@ TEST(Calibrate, SimulatedStreetRotationFromARoughGuessAndAnHonestStatus) {
   }
 }
 
+// A camera 1.6 m from the LiDAR (a roof LiDAR and a bumper camera): found from a rough guess; with no guess, a
+// failure must say where the camera was looked for.
+TEST(Calibrate, ACameraFarFromTheLidarIsFoundFromAGuess) {
+  sim::SimulationOptions o;
+  o.seed = 11;
+  o.scene = sim::SceneKind::Outdoor;
+  o.integration_s = 2.0;
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  truth.linear() << 0, -1, 0, 0, 0, -1, 1, 0, 0;  // looking along the LiDAR's x
+  truth.translation() = -truth.linear() * Eigen::Vector3d(0.3, 1.5, -0.4);
+  o.extrinsic = truth;
+  const sim::SimulatedCase c = sim::simulate(o);
+  const CalibrationResult blind = calibrate(c.clouds.front(), c.image, *c.camera);
+  if (!blind.ok) EXPECT_NE(blind.failure_reason.find("--initial"), std::string::npos) << blind.failure_reason;
+  CalibrationOptions options;
+  Eigen::Isometry3d guess = turnedTwoDegrees(truth);
+  guess.linear() = expSO3(Eigen::Vector3d(1, 0, 0) * 8.0 * kDegToRad) * guess.rotation();
+  guess.translation() = -guess.linear() * Eigen::Vector3d(0.5, 1.3, -0.3);
+  options.initial = guess;
+  const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera, options);
+  const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * truth.rotation().transpose());
+  const double centre_error = (r.T_camera_lidar.inverse().translation() - Eigen::Vector3d(0.3, 1.5, -0.4)).norm();
+  std::printf("camera 1.6 m away, from a guess 10 deg / 30 cm off: %.3f deg, %.1f cm\n", rotation_error, 100 * centre_error);
+  EXPECT_TRUE(r.ok) << r.failure_reason;
+  EXPECT_LT(rotation_error, 0.3);
+  EXPECT_LT(centre_error, 0.03);
+}
+
 TEST(Calibrate, AWideImageIsCalibratedAtTheWorkingWidthAndReportedInItsOwnPixels) {
   const sim::SimulatedCase c = simulatedStreet();
   CalibrationOptions options;

@@ -140,8 +140,15 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   const std::vector<RotationCandidate> matched_candidates = interleaved(matched_per_pair);
   result.statistics["matched_candidates"] = double(matched_candidates.size());
   clock.lap("match");
+  // A search that found nothing to trust says where it looked: with no guess, camera centres near the LiDAR
+  // (simulated dense scans, no guess: cameras 0.7 and 1.0 m from the LiDAR found, 1.25 m in one scene of two, 1.6
+  // m in neither; from a guess 10 deg and 37 cm off, 1.6 m in both).
+  auto notFound = [&](std::string reason) {
+    if (!options.initial) reason += "; with no --initial the camera is looked for within about 1 m of the LiDAR";
+    return failed(result, std::move(reason));
+  };
   if (candidates.empty() && matched_candidates.empty())
-    return failed(result, "no rotation brings the LiDAR edges into the image");
+    return notFound("no rotation brings the LiDAR edges into the image");
 
   // What the verification and the final estimate score and fit: every pair's share.
   std::vector<PairEdges> fit_edges, all_edges;
@@ -412,7 +419,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   if (!allowedByGuess(best.refined.T_camera_lidar, search))
     return failed(result, "the refinement ended farther from the initial guess than it is trusted");
   if (best.score_per_visible < min_score)
-    return failed(result, "no candidate aligns the LiDAR edges with the image edges (best alignment " +
+    return notFound("no candidate aligns the LiDAR edges with the image edges (best alignment " +
                               std::to_string(best.score_per_visible) + " per visible edge point)");
   if (disagreement_deg > kMaxRestartDeg || disagreement_m > max_restart_m)
     return failed(result, fmt::format("refinement does not settle: a restart 0.5 deg and 3 cm away ends {:.2f} deg "
@@ -434,10 +441,9 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
                              distinctness.runner_up_edge_score, best.information, distinctness.runner_up_information)
                : fmt::format("scores {:.4f} and {:.4f}", best.score, distinctness.runner_up_edge_score);
   if (distinctness.contradicted)
-    return failed(result,
-                  "the edges prefer a distinct pose to the intensities' (" + scores + "): the scene is ambiguous");
+    return notFound("the edges prefer a distinct pose to the intensities' (" + scores + "): the scene is ambiguous");
   if (!distinctness.distinct)
-    return failed(result, "two distinct poses align about equally well (" + scores + "): the scene is ambiguous");
+    return notFound("two distinct poses align about equally well (" + scores + "): the scene is ambiguous");
   result.ok = true;
   return result;
 }
