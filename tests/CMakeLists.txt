@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(raves_test_support STATIC support/test_support.cpp support/simulated_scenes.cpp)
+add_library(raves_test_support STATIC support/test_support.cpp support/simulated_scenes.cpp support/simulated_truth.cpp)
 target_include_directories(raves_test_support PUBLIC support)
 target_link_libraries(raves_test_support PUBLIC GTest::gtest raves)
 target_compile_definitions(raves_test_support PRIVATE RAVES_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

@@ -5,6 +5,7 @@
 
 #include "raves/mapping/static_accumulation.hpp"
 #include "raves/sim/simulation.hpp"
+#include "simulated_truth.hpp"
 
 namespace raves::mapping {
 namespace {
@@ -51,22 +52,6 @@ TEST(StaticAccumulation, OneScanIsKeptWhole) {
   EXPECT_EQ(merged.cloud.size(), scans[0].size());
 }
 
-// Whether a world point at world time t lies on one of the simulated movers (with a few cm of slack).
-bool onMover(const sim::SimulatedCase& c, const Eigen::Vector3d& world, double t) {
-  for (const sim::MoverInfo& m : c.movers) {
-    const Eigen::Vector3d centre = (m.position + m.velocity * float(t)).cast<double>();
-    const Eigen::Vector3d d = world - centre;
-    if (m.kind == "person") {
-      if (d.head<2>().norm() < 0.3 && world.z() > 0.05 && world.z() < 1.8) return true;
-    } else {
-      const Eigen::Vector2d heading = m.velocity.head<2>().cast<double>().normalized();
-      const double along = d.head<2>().dot(heading), across = d.x() * heading.y() - d.y() * heading.x();
-      if (std::abs(along) < 2.3 && std::abs(across) < 1.0 && world.z() > 0.1 && world.z() < 1.45) return true;
-    }
-  }
-  return false;
-}
-
 TEST(StaticAccumulation, SimulatedPeopleAndCarsPassingAStaticRig) {
   sim::SimulationOptions o;
   o.scene = sim::SceneKind::Outdoor;
@@ -83,7 +68,7 @@ TEST(StaticAccumulation, SimulatedPeopleAndCarsPassingAStaticRig) {
   for (std::size_t k = 0; k < c.clouds.size(); ++k)
     for (std::size_t i = 0; i < c.clouds[k].size(); ++i) {
       const Eigen::Vector3d world = c.T_world_lidar * c.clouds[k].points[i].cast<double>();
-      const bool mover = onMover(c, world, c.trajectory[k].t_start + c.clouds[k].time[i]);
+      const bool mover = test::onSimulatedMover(c, world, c.trajectory[k].t_start + c.clouds[k].time[i]);
       (mover ? mover_points : static_points) += 1;
       if (vote.moving[k][i]) (mover ? mover_removed : static_removed) += 1;
     }

@@ -10,6 +10,7 @@
 #include "raves/mapping/trajectory_error.hpp"
 #include "raves/mapping/voxel_grid.hpp"
 #include "raves/sim/simulation.hpp"
+#include "simulated_truth.hpp"
 
 namespace raves::mapping {
 namespace {
@@ -59,18 +60,6 @@ TEST(PointToPlaneIcp, NoOverlapIsNotOk) {
   EXPECT_FALSE(alignPointToPlane(far_away, target, Eigen::Isometry3d::Identity()).ok);
 }
 
-// Mid-sweep poses of every sweep, estimated and simulated (the simulator gives start and end poses; the
-// motion between them is smooth enough for the constant-velocity midpoint to be exact to a micrometre).
-PoseErrors sweepErrors(const LocalMap& map, const sim::SimulatedCase& c) {
-  std::vector<Eigen::Isometry3d> estimate, truth;
-  for (std::size_t k = 0; k < c.clouds.size(); ++k) {
-    const sim::SweepPose& s = c.trajectory[k];
-    estimate.push_back(map.trajectory[k].T_map_lidar);
-    truth.push_back(s.T_ref_lidar_start * expSE3(0.5 * logSE3(s.T_ref_lidar_start.inverse() * s.T_ref_lidar_end)));
-  }
-  return poseErrors(estimate, truth);
-}
-
 TEST(LocalMap, ShortSimulatedWalk) {
   sim::SimulationOptions o;
   o.scene = sim::SceneKind::Indoor;
@@ -84,7 +73,7 @@ TEST(LocalMap, ShortSimulatedWalk) {
   EXPECT_EQ(map.reference_sweep, 2);  // floor(4 / 2), the sweep simulate images with
   ASSERT_EQ(map.trajectory.size(), 4u);
   EXPECT_TRUE(map.trajectory[2].T_map_lidar.isApprox(Eigen::Isometry3d::Identity()));
-  const PoseErrors e = sweepErrors(map, c);
+  const PoseErrors e = test::midSweepErrors(map, c);
   // Measured 3.8 cm and 0.34 deg: four sweeps of a swaying walk indoors fall well short of the 10-sweep drives
   // (tests/mapping_slow); an open issue.
   EXPECT_LT(e.maxTranslation(), 0.05);

@@ -10,6 +10,7 @@
 #include "raves/mapping/static_accumulation.hpp"
 #include "raves/mapping/trajectory_error.hpp"
 #include "raves/sim/simulation.hpp"
+#include "simulated_truth.hpp"
 #include "test_support.hpp"
 
 namespace raves::mapping {
@@ -27,23 +28,13 @@ sim::SimulatedCase drive(sim::LidarKind lidar, std::uint64_t seed, int movers = 
   return sim::simulate(o);
 }
 
-PoseErrors midSweepErrors(const LocalMap& map, const sim::SimulatedCase& c) {
-  std::vector<Eigen::Isometry3d> estimate, truth;
-  for (std::size_t k = 0; k < c.clouds.size(); ++k) {
-    const sim::SweepPose& s = c.trajectory[k];
-    estimate.push_back(map.trajectory[k].T_map_lidar);
-    truth.push_back(s.T_ref_lidar_start * expSE3(0.5 * logSE3(s.T_ref_lidar_start.inverse() * s.T_ref_lidar_end)));
-  }
-  return poseErrors(estimate, truth);
-}
-
 class TenSweepDrive : public ::testing::TestWithParam<sim::LidarKind> {};
 
 TEST_P(TenSweepDrive, TrajectoryWithinTwoCentimetresAndATenthOfADegree) {
   const sim::SimulatedCase c = drive(GetParam(), 101);
   const LocalMap map = buildLocalMap(c.clouds);
   EXPECT_EQ(map.reference_sweep, c.image_frame);
-  const PoseErrors e = midSweepErrors(map, c);
+  const PoseErrors e = test::midSweepErrors(map, c);
   EXPECT_LT(e.maxTranslation(), 0.02);
   EXPECT_LT(e.maxRotation(), 0.1);
 }
@@ -53,26 +44,11 @@ INSTANTIATE_TEST_SUITE_P(Lidars, TenSweepDrive, ::testing::Values(sim::LidarKind
 
 TEST(TenSweepDrive, SparseVlp16WithinThreeCentimetresAndAQuarterDegree) {
   const sim::SimulatedCase c = drive(sim::LidarKind::Vlp16, 101);
-  const PoseErrors e = midSweepErrors(buildLocalMap(c.clouds), c);
+  const PoseErrors e = test::midSweepErrors(buildLocalMap(c.clouds), c);
   // Measured 1.26 cm and 0.153 deg: sixteen rings pin pitch less well than the denser units (short of the
   // 0.1 deg target; open).
   EXPECT_LT(e.maxTranslation(), 0.03);
   EXPECT_LT(e.maxRotation(), 0.25);
-}
-
-// Points of the simulated movers at their sweep's time, in the map frame: a car's box, a person's cylinder.
-bool onMover(const sim::SimulatedCase& c, const Eigen::Vector3d& world, double t) {
-  for (const sim::MoverInfo& m : c.movers) {
-    const Eigen::Vector3d d = world - (m.position + m.velocity * float(t)).cast<double>();
-    if (m.kind == "person") {
-      if (d.head<2>().norm() < 0.3 && world.z() > 0.05 && world.z() < 1.8) return true;
-    } else {
-      const Eigen::Vector2d heading = m.velocity.head<2>().cast<double>().normalized();
-      const double along = d.head<2>().dot(heading), across = d.x() * heading.y() - d.y() * heading.x();
-      if (std::abs(along) < 2.3 && std::abs(across) < 1.0 && world.z() > 0.1 && world.z() < 1.45) return true;
-    }
-  }
-  return false;
 }
 
 TEST(TenSweepDrive, MoversAreRemovedFromTheMap) {
@@ -84,7 +60,7 @@ TEST(TenSweepDrive, MoversAreRemovedFromTheMap) {
   for (std::size_t k = 0; k < c.clouds.size(); ++k)
     for (std::size_t i = 0; i < c.clouds[k].size(); ++i) {
       const double t = c.trajectory[k].t_start + c.clouds[k].time[i];
-      in_sweeps += onMover(c, trajectory.pose(t) * c.clouds[k].points[i].cast<double>(), t) ? 1 : 0;
+      in_sweeps += test::onSimulatedMover(c, trajectory.pose(t) * c.clouds[k].points[i].cast<double>(), t) ? 1 : 0;
     }
   ASSERT_GT(in_sweeps, 500u);
   // Measured 41% on the release build (20397 of 50326): movers seen in one sweep only keep no opposing vote.
