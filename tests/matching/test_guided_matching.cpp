@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <vector>
 
 #include "raves/core/transform.hpp"
@@ -61,6 +62,19 @@ TEST(GuidedMatching, PullsAPoseADegreeAndDecimetresOffBackToTheTruth) {
   EXPECT_GE(close, long(0.8 * distances.size()));
   std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
   EXPECT_LT(distances[distances.size() / 2], 1.0);
+}
+
+// Where the search leaves a dense scan a few degrees and decimetres off, the first, widest round reaches it
+// (measured on this street from three such starts: 3 of 3 within 0.04 deg / 1.7 cm; 1 of 3 when 40 px was the widest).
+TEST(GuidedMatching, PullsAPoseThreeDegreesAndHalfAMetreOffBackToTheTruth) {
+  const sim::SimulatedCase c = denseScan(sim::SceneKind::Outdoor);
+  const PointCloud& cloud = c.clouds[c.image_frame];
+  const auto guided = guidedPose({{&cloud, &c.image}}, *c.camera, offTruth(c.T_camera_lidar, 3.0, 0.5));
+  ASSERT_TRUE(guided.has_value());
+  std::printf("from 3 deg / 50 cm: %.3f deg, %.1f cm\n", rotationErrorDeg(guided->T_camera_lidar, c.T_camera_lidar),
+              100 * centreErrorM(guided->T_camera_lidar, c.T_camera_lidar));
+  EXPECT_LT(rotationErrorDeg(guided->T_camera_lidar, c.T_camera_lidar), 0.2);
+  EXPECT_LT(centreErrorM(guided->T_camera_lidar, c.T_camera_lidar), 0.03);
 }
 
 TEST(GuidedMatching, MatchesEveryPairOfARig) {

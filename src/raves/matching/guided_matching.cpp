@@ -117,6 +117,12 @@ void matchPair(const PreparedPair& pair, int pair_index, const CameraModel& work
     }
 }
 
+// Whether a round's PnP pose is a step its matches can be trusted with.
+bool withinStep(const Eigen::Isometry3d& next, const Eigen::Isometry3d& from, const GuidedMatchingOptions& options) {
+  return rotationAngleDeg(next.rotation() * from.rotation().transpose()) <= options.max_rotation_step_deg &&
+         (next.inverse().translation() - from.inverse().translation()).norm() <= options.max_centre_step_m;
+}
+
 }  // namespace
 
 double guidedInlierPx(const CameraModel& camera, const GuidedMatchingOptions& options) {
@@ -142,12 +148,13 @@ std::optional<GuidedPose> guidedPose(const std::vector<GuidedPair>& pairs, const
     std::vector<BearingCorrespondence> correspondences;
     for (const LiftedMatch& m : matches) correspondences.push_back({m.p_lidar, m.bearing_camera});
     const auto solved = ransacPnP(correspondences, pnp);
-    if (!solved) break;
-    const Eigen::Isometry3d& next = solved->T_camera_lidar;
-    const double turn_deg = rotationAngleDeg(next.rotation() * T.rotation().transpose());
-    const double shift_m = (next.inverse().translation() - T.inverse().translation()).norm();
-    if (turn_deg > options.max_rotation_step_deg || shift_m > options.max_centre_step_m) break;
-    T = next;
+    // A round whose matches went wrong (no PnP pose, or a step too long to trust) ends the rounds once the pose
+    // has moved; before that, the next, narrower window tries from the same pose.
+    if (!solved || !withinStep(solved->T_camera_lidar, T, options)) {
+      if (result) break;
+      continue;
+    }
+    T = solved->T_camera_lidar;
     if (!result) result.emplace();
     result->T_camera_lidar = T;
     result->inliers.clear();

@@ -24,16 +24,19 @@ struct GuidedMatchingOptions {
   /// fill the rendering, and five renderings of ten million points took longer than the rest of the pipeline.
   std::size_t max_points = 600000;
   int patch_radius_px = 15;    ///< patches of 2 r + 1 pixels, one per cell of that size
-  std::vector<int> search_radii_px = {40, 30, 20, 15, 15};  ///< one round each: render, match, PnP
+  /// One round each: render, match, PnP. The first, widest, reaches poses the search left a few degrees and
+  /// decimetres off (dense simulated scans with no guess: 15 of 18 right instead of 14 with 40 px the widest,
+  /// 7 of 12 held out instead of 6, none accepted wrong).
+  std::vector<int> search_radii_px = {80, 40, 30, 20, 15, 15};
   double min_correlation = 0.5;
   double max_second_peak = 0.85;  ///< a patch matching this well (of its best) elsewhere is ambiguous
   double inlier_px = 3.0;         ///< PnP's inlier threshold
   int min_inliers = 10;
   /// A round that would turn the pose farther or move the camera centre farther is rejected: its matches have
-  /// gone wrong. A verified pose may have its centre up to a metre off (the edges of a far scene let it slide);
-  /// on a local map verified 66 cm off, the first round's PnP (39 of 59 matches agreeing) moved it 66 cm, and the
-  /// calibration ended 1.3 cm off (0.6 m allowed no move at all).
-  double max_rotation_step_deg = 3.0;
+  /// gone wrong (the widest window reaches about 5 deg). A verified pose may have its centre up to a metre off
+  /// (the edges of a far scene let it slide); on a local map verified 66 cm off, the first round's PnP (39 of 59
+  /// matches agreeing) moved it 66 cm, and the calibration ended 1.3 cm off (0.6 m allowed no move at all).
+  double max_rotation_step_deg = 5.0;
   double max_centre_step_m = 1.0;
 };
 
