@@ -31,6 +31,12 @@ Eigen::Isometry3d turnedTwoDegrees(Eigen::Isometry3d T) {
   return T;
 }
 
+// Rotation error (deg) and camera-centre error (m) of a result.
+std::pair<double, double> errors(const CalibrationResult& r, const Eigen::Isometry3d& truth) {
+  return {rotationAngleDeg(r.T_camera_lidar.rotation() * truth.rotation().transpose()),
+          (r.T_camera_lidar.inverse().translation() - truth.inverse().translation()).norm()};
+}
+
 }  // namespace
 
 TEST(Calibrate, TooFewPointsIsAFailureWithAReason) {
@@ -92,8 +98,7 @@ TEST(Calibrate, ACameraFarFromTheLidarIsFoundFromAGuess) {
   guess.translation() = -guess.linear() * Eigen::Vector3d(0.5, 1.3, -0.3);
   options.initial = guess;
   const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera, options);
-  const double rotation_error = rotationAngleDeg(r.T_camera_lidar.rotation() * truth.rotation().transpose());
-  const double centre_error = (r.T_camera_lidar.inverse().translation() - Eigen::Vector3d(0.3, 1.5, -0.4)).norm();
+  const auto [rotation_error, centre_error] = errors(r, truth);
   std::printf("camera 1.6 m away, from a guess 10 deg / 30 cm off: %.3f deg, %.1f cm\n", rotation_error, 100 * centre_error);
   EXPECT_TRUE(r.ok) << r.failure_reason;
   EXPECT_LT(rotation_error, 0.3);
@@ -124,6 +129,7 @@ TEST(Calibrate, AWideImageIsCalibratedAtTheWorkingWidthAndReportedInItsOwnPixels
   EXPECT_GT(max_x, 0.6 * c.camera->width());
 }
 
+
 namespace {
 
 // A case as a recording in a vehicle's frame holds it, the LiDAR at `lidar_position`: the cloud moved there and
@@ -138,12 +144,6 @@ InVehicleFrame inVehicleFrame(const sim::SimulatedCase& c, const Eigen::Vector3d
   translate(moved.cloud, lidar_position);
   moved.truth.translation() -= moved.truth.rotation() * lidar_position;
   return moved;
-}
-
-// Rotation error (deg) and camera-centre error (m) of a result.
-std::pair<double, double> errors(const CalibrationResult& r, const Eigen::Isometry3d& truth) {
-  return {rotationAngleDeg(r.T_camera_lidar.rotation() * truth.rotation().transpose()),
-          (r.T_camera_lidar.inverse().translation() - truth.inverse().translation()).norm()};
 }
 
 }  // namespace
