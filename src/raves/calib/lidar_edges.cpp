@@ -120,8 +120,12 @@ LidarEdges extractLidarEdges(const PointCloud& cloud) {
   // curved surfaces. Single spinning sweeps need them to gather enough points.
   if (!one_sweep) depth.voxel_sizes = {0.5f, 1.0f};
   append(edges.depth, extractDepthEdges(cloud, depth));
-  // A single spinning sweep renders as stripes of rings, whose edges are scan lines, not texture.
-  if (!one_sweep) append(edges.intensity, extractIntensityEdges(cloud));
+  // A single spinning sweep renders as stripes of rings, whose edges are scan lines, not texture. A map of one
+  // needs its own settings (20 simulated maps: 11 right instead of 5; on dense solid-state scans the same
+  // settings lost 2 of 15 right answers, and 2 of 7 held out).
+  if (!one_sweep)
+    append(edges.intensity,
+           extractIntensityEdges(cloud, spinning ? IntensityEdgeOptions::spinningMap() : IntensityEdgeOptions{}));
   return edges;
 }
 

@@ -1,6 +1,7 @@
 #include "raves/features/intensity_edges.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -72,22 +73,36 @@ VirtualCamera viewFor(const AngularExtent& extent, double pixel_deg, int max_wid
   return virtualEquirectangular(std::clamp(int(360.0 / pixel_deg), 128, 2 * max_width), extent.mean_direction);
 }
 
-// Depth of pixel (x, y) when its 5x5 neighbourhood is fully rendered and continuous, else 0.
-float continuousDepth(const ImageF& depth, int x, int y, double max_spread) {
-  float lo = std::numeric_limits<float>::max(), hi = 0.f;
+// Depth of pixel (x, y) when its 5x5 neighbourhood is fully rendered and continuous, else 0: its depths spread
+// over at most `max_spread` of the pixel's, with no jump between neighbouring ones (sorted) of more than
+// `max_gap`. An occlusion boundary leaves one large jump; range noise and registration error spread a surface's
+// depths without one.
+float continuousDepth(const ImageF& depth, int x, int y, double max_spread, double max_gap) {
+  std::array<float, 25> depths;
+  std::size_t n = 0;
   for (int dy = -2; dy <= 2; ++dy)
     for (int dx = -2; dx <= 2; ++dx) {
       if (!depth.contains(x + dx, y + dy)) return 0.f;
       const float d = depth.at(x + dx, y + dy);
       if (!(d > 0.f)) return 0.f;
-      lo = std::min(lo, d);
-      hi = std::max(hi, d);
+      depths[n++] = d;
     }
+  std::sort(depths.begin(), depths.end());
+  float largest_gap = 0.f;
+  for (std::size_t i = 1; i < n; ++i) largest_gap = std::max(largest_gap, depths[i] - depths[i - 1]);
   const float centre = depth.at(x, y);
-  return (hi - lo) <= max_spread * centre ? centre : 0.f;
+  const bool continuous = depths[n - 1] - depths[0] <= max_spread * centre && largest_gap <= max_gap * centre;
+  return continuous ? centre : 0.f;
 }
 
 }  // namespace
+
+IntensityEdgeOptions IntensityEdgeOptions::spinningMap() {
+  IntensityEdgeOptions options;
+  options.blur_sigma_px = 2.0;
+  options.max_depth_spread = std::numeric_limits<double>::infinity();
+  return options;
+}
 
 std::vector<EdgePoint3D> extractIntensityEdges(const PointCloud& cloud, const IntensityEdgeOptions& options) {
   if (!cloud.hasIntensity() || cloud.size() < 100) return {};
@@ -104,12 +119,13 @@ std::vector<EdgePoint3D> extractIntensityEdges(const PointCloud& cloud, const In
     grey.data[i] = std::uint8_t(std::lround(255.f * std::clamp(lidar.intensity.data[i], 0.f, 1.f)));
   ImageEdgeOptions detect;
   detect.min_chain_pixels = 8;
+  detect.blur_sigma = options.blur_sigma_px;
   const ImageEdges edges = detectImageEdges(grey, detect);
 
   const Eigen::Isometry3d T_lidar_view = view.T_camera_lidar.inverse();
   std::vector<EdgePoint3D> out;
   for (const auto& e : edges.pixels) {
-    const float depth = continuousDepth(lidar.depth, e.x, e.y, options.max_depth_spread);
+    const float depth = continuousDepth(lidar.depth, e.x, e.y, options.max_depth_spread, options.max_depth_gap);
     if (depth <= 0.f) continue;
     const Eigen::Vector2d at = e.position.cast<double>();
     const Eigen::Vector2d tangent(-e.normal.y(), e.normal.x());
