@@ -3,6 +3,7 @@
 #include <random>
 
 #include "raves/calib/calibrate.hpp"
+#include "raves/mapping/local_map.hpp"
 #include "raves/sim/simulation.hpp"
 
 using namespace raves;
@@ -103,6 +104,27 @@ TEST(Calibrate, ACameraFarFromTheLidarIsFoundFromAGuess) {
   EXPECT_TRUE(r.ok) << r.failure_reason;
   EXPECT_LT(rotation_error, 0.3);
   EXPECT_LT(centre_error, 0.03);
+}
+
+// A VLP-16 walked through a room for ten sweeps, mounted at random, no guess: on its local map the intensity edges
+// (outlines of pictures, doors, shelves) carry the calibration. With the intensity edges of a static rig's scans
+// the same case ended 177 deg off (`bench/accuracy_cases_local_map.txt`, seed 7509).
+TEST(Calibrate, ALocalMapOfASixteenBeamRoomIsCalibratedWithNoGuess) {
+  sim::SimulationOptions o;
+  o.seed = 7509;
+  o.scene = sim::SceneKind::Indoor;
+  o.lidar = sim::LidarKind::Vlp16;
+  o.motion = sim::MotionKind::Walk;
+  o.frames = 10;
+  o.random_extrinsic = true;
+  const sim::SimulatedCase c = sim::simulate(o);
+  const mapping::LocalMap map = mapping::buildLocalMap(c.clouds);
+  const CalibrationResult r = calibrate(map.cloud, c.image, *c.camera);
+  const auto [rotation_error, centre_error] = errors(r, c.T_camera_lidar);
+  std::printf("VLP-16 room, local map, no guess: %.3f deg, %.1f cm (%s)\n", rotation_error, 100 * centre_error,
+              r.ok ? "ok" : r.failure_reason.c_str());
+  EXPECT_LT(rotation_error, 1.0);
+  EXPECT_LT(centre_error, 0.10);
 }
 
 TEST(Calibrate, AWideImageIsCalibratedAtTheWorkingWidthAndReportedInItsOwnPixels) {
