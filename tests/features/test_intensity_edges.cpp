@@ -92,7 +92,8 @@ TEST(IntensityEdges, KeepPaintEdgesAndDropOcclusionOutlines) {
   for (double az = -20; az <= 20; az += 0.1)
     for (double el = -12; el <= 12; el += 0.1) {
       const Eigen::Vector3d ray(1.0, std::tan(az * kDegToRad), std::tan(el * kDegToRad));
-      const bool on_board = std::abs(ray.y() * 3.0) < 0.5 && std::abs(ray.z() * 3.0) < 0.4 && ray.y() * 3.0 < -0.1;
+      const double board_y = 3.0 * ray.y(), board_z = 3.0 * ray.z();  // where the ray meets the board's plane
+      const bool on_board = board_y > -0.5 && board_y < -0.1 && std::abs(board_z) < 0.4;
       const double range = on_board ? 3.0 : 6.0;
       const Eigen::Vector3d p = ray * range;
       cloud.points.push_back((p + p.normalized() * noise(rng)).cast<float>());
