@@ -72,7 +72,9 @@ TEST(IntensityEdges, SurviveCentimetresOfRangeScatterWithAMapsSettings) {
   const IntensityEdgeOptions map = IntensityEdgeOptions::spinningMap();
   const auto clean = extractIntensityEdges(c.clouds.front(), map);
   const auto edges = extractIntensityEdges(scattered, map);
-  const auto bounded = extractIntensityEdges(scattered);
+  IntensityEdgeOptions spread_bounded = map;
+  spread_bounded.max_depth_spread = IntensityEdgeOptions{}.max_depth_spread;
+  const auto bounded = extractIntensityEdges(scattered, spread_bounded);
   const Agreement truth = agreementWithImage(edges, c, c.T_camera_lidar);
   std::printf("%zu intensity edge points without scatter, %zu with 5 cm (%zu with the spread bounded); within 1 px "
               "of an image edge: %.3f\n",

@@ -151,7 +151,6 @@ TEST(Calibrate, AWideImageIsCalibratedAtTheWorkingWidthAndReportedInItsOwnPixels
   EXPECT_GT(max_x, 0.6 * c.camera->width());
 }
 
-
 namespace {
 
 // A case as a recording in a vehicle's frame holds it, the LiDAR at `lidar_position`: the cloud moved there and

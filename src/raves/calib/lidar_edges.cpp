@@ -121,8 +121,8 @@ LidarEdges extractLidarEdges(const PointCloud& cloud) {
   if (!one_sweep) depth.voxel_sizes = {0.5f, 1.0f};
   append(edges.depth, extractDepthEdges(cloud, depth));
   // A single spinning sweep renders as stripes of rings, whose edges are scan lines, not texture. A map of one
-  // needs its own settings (20 simulated maps: 11 right instead of 5; on dense solid-state scans the same
-  // settings lost 2 of 15 right answers, and 2 of 7 held out).
+  // needs its own settings (20 simulated maps: 11 right instead of 5, 12 held out: 8 instead of 6; on dense
+  // solid-state scans the same settings lost 2 of 15 right answers, and 2 of 7 held out).
   if (!one_sweep)
     append(edges.intensity,
            extractIntensityEdges(cloud, spinning ? IntensityEdgeOptions::spinningMap() : IntensityEdgeOptions{}));
