@@ -45,10 +45,22 @@ INSTANTIATE_TEST_SUITE_P(Lidars, TenSweepDrive, ::testing::Values(sim::LidarKind
 TEST(TenSweepDrive, SparseVlp16WithinThreeCentimetresAndAQuarterDegree) {
   const sim::SimulatedCase c = drive(sim::LidarKind::Vlp16, 101);
   const PoseErrors e = test::midSweepErrors(buildLocalMap(c.clouds), c);
-  // Measured 1.26 cm and 0.153 deg: sixteen rings pin pitch less well than the denser units (short of the
-  // 0.1 deg target; open).
+  // Measured 2.2 cm and 0.18 deg: sixteen rings pin pitch less well than the denser units (short of the
+  // 0.1 deg target; open). 1.3 cm and 0.15 deg when every stage had the fine alignment's narrow kernel, which
+  // lost the faster street below.
   EXPECT_LT(e.maxTranslation(), 0.03);
   EXPECT_LT(e.maxRotation(), 0.25);
+}
+
+TEST(TenSweepDrive, AStreetDrivenAtSevenMetresASecondIsRegisteredFromRest) {
+  // 0.76 m per sweep along a street whose facades say nothing about the driving direction: the first sweep
+  // after the reference starts from no motion, and only the few surfaces across the road can pull it there.
+  // With the fine alignment's kernel on every stage it stayed 0.7 m short and took the rest of the drive with it
+  // (3.6 m off at the end); measured 0.1 cm.
+  const sim::SimulatedCase c = drive(sim::LidarKind::Hdl64, 7501, 3);
+  const PoseErrors e = test::midSweepErrors(buildLocalMap(c.clouds), c);
+  EXPECT_LT(e.maxTranslation(), 0.02);
+  EXPECT_LT(e.maxRotation(), 0.1);
 }
 
 TEST(TenSweepDrive, MoversAreRemovedFromTheMap) {

@@ -4,6 +4,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 
 #include "raves/core/transform.hpp"
@@ -60,8 +61,9 @@ IcpResult alignPointToPlane(const std::vector<Eigen::Vector3f>& source, const Pl
   result.T_target_source = initial;
   constexpr std::size_t kMinCorrespondences = 30;
   for (const float max_distance : options.max_distances_m) {
+    const double scale = std::max(options.robust_scale_m, options.robust_scale_fraction * max_distance);
     for (int it = 0; it < options.max_iterations; ++it) {
-      const NormalEquations eq = linearise(source, target, result.T_target_source, max_distance, options.robust_scale_m);
+      const NormalEquations eq = linearise(source, target, result.T_target_source, max_distance, scale);
       result.correspondences = eq.count;
       result.rms_m = eq.count ? std::sqrt(eq.squared / double(eq.count)) : 0.0;
       ++result.iterations;

@@ -13,7 +13,11 @@ namespace raves::mapping {
 struct IcpOptions {
   std::vector<float> max_distances_m = {1.0f, 0.5f, 0.25f};  ///< one stage each, in order
   int max_iterations = 30;   ///< per stage
-  double robust_scale_m = 0.05;  ///< residuals beyond this weigh less and less
+  double robust_scale_m = 0.05;  ///< residuals beyond this weigh less and less ...
+  /// ... or beyond this fraction of the stage's correspondence distance, when larger: a kernel as narrow as the
+  /// fine alignment's would leave a coarse stage nothing to pull with (a sweep started 0.76 m from its place on
+  /// a street stayed there, its few surfaces across the road weighing 1e-5).
+  double robust_scale_fraction = 0.2;
   double converged_step = 1e-6;  ///< stop a stage when the update (rad and m) is smaller
 };
 
