@@ -127,6 +127,26 @@ TEST(Calibrate, ALocalMapOfASixteenBeamRoomIsCalibratedWithNoGuess) {
   EXPECT_LT(centre_error, 0.10);
 }
 
+TEST(Calibrate, AStreetsLocalMapIsCalibratedWithTheCameraNearTheLidar) {
+  // An HDL-64 driven down a street: with no guess, PnP on wrong intensity matches put the camera 13 m away, and
+  // that pose won the verification (reported failed, with that translation).
+  sim::SimulationOptions o;
+  o.seed = 7601;
+  o.scene = sim::SceneKind::Outdoor;
+  o.lidar = sim::LidarKind::Hdl64;
+  o.motion = sim::MotionKind::Drive;
+  o.frames = 10;
+  o.movers = 3;
+  o.random_extrinsic = true;
+  const sim::SimulatedCase c = sim::simulate(o);
+  const CalibrationResult r = calibrate(mapping::buildLocalMap(c.clouds).cloud, c.image, *c.camera);
+  const auto [rotation_error, centre_error] = errors(r, c.T_camera_lidar);
+  std::printf("HDL-64 street, local map, no guess: %.3f deg, %.1f cm (%s)\n", rotation_error, 100 * centre_error,
+              r.ok ? "ok" : r.failure_reason.c_str());
+  EXPECT_LT(rotation_error, 1.0);
+  EXPECT_LT(centre_error, 0.10);
+}
+
 TEST(Calibrate, AWideImageIsCalibratedAtTheWorkingWidthAndReportedInItsOwnPixels) {
   const sim::SimulatedCase c = simulatedStreet();
   CalibrationOptions options;

@@ -128,12 +128,18 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   progress("match", 0.0);
   std::vector<MatchedEvidence> matched(pairs.size());
   std::vector<std::vector<RotationCandidate>> matched_per_pair;
+  // With no guess, PnP on wrong matches can put the camera metres from the LiDAR (13 and 48 m on a simulated
+  // local map), where no rig mounts one and nothing else looks; such a pose would also be what a failure reports.
+  constexpr double kMaxMatchedCentreM = 3.0;
+  auto plausible = [&](const RotationCandidate& c) {
+    return options.initial ? allowedByGuess(c.T_camera_lidar, search)
+                           : c.T_camera_lidar.inverse().translation().norm() <= kMaxMatchedCentreM;
+  };
   for (std::size_t i = 0; i < pairs.size() && options.matcher; ++i) {
     matched[i] = matchedEvidence(evidence[i]->cloud, *pairs[i].image, camera, *options.matcher);
     if (!matched[i].skipped_because.empty())
       spdlog::debug("{}matching route skipped: {}", pairLabel(i), matched[i].skipped_because);
-    std::erase_if(matched[i].candidates,
-                  [&](const RotationCandidate& c) { return !allowedByGuess(c.T_camera_lidar, search); });
+    std::erase_if(matched[i].candidates, [&](const RotationCandidate& c) { return !plausible(c); });
     result.feature_counts["intensity_point_matches"] += int(matched[i].matches.size());
     matched_per_pair.push_back(matched[i].candidates);
   }
