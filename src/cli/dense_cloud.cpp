@@ -4,6 +4,7 @@
 
 #include "progress.hpp"
 #include "raves/features/sensor_origin.hpp"
+#include "raves/mapping/motion_check.hpp"
 #include "raves/mapping/static_accumulation.hpp"
 
 namespace raves::cli {
@@ -49,6 +50,10 @@ mapping::LocalMap buildMap(std::vector<PointCloud> sweeps, mapping::LocalMapOpti
   spdlog::info("local map of {} sweeps in the frame of sweep {}: {} points, {} removed as moving; {:.2f} m travelled, "
                "mean registration RMS {:.1f} cm",
                sweeps.size(), map.reference_sweep, map.cloud.size(), map.removed, path, 100 * rms);
+  if (const auto jump = mapping::largestMotionJump(map); jump && jump->acceleration_mps2 > mapping::kImplausibleAccelerationMps2)
+    spdlog::warn("the local map is not to be trusted: its trajectory changes speed by {:.0f} m/s^2 at sweep {}, which no "
+                 "rig does; a sweep was registered in the wrong place, and what is built on this map is wrong with it",
+                 jump->acceleration_mps2, jump->sweep);
   return map;
 }
 

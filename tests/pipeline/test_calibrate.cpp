@@ -92,7 +92,9 @@ TEST(Calibrate, ACameraFarFromTheLidarIsFoundFromAGuess) {
   o.extrinsic = truth;
   const sim::SimulatedCase c = sim::simulate(o);
   const CalibrationResult blind = calibrate(c.clouds.front(), c.image, *c.camera);
-  if (!blind.ok) EXPECT_NE(blind.failure_reason.find("--initial"), std::string::npos) << blind.failure_reason;
+  if (!blind.ok) {
+    EXPECT_NE(blind.failure_reason.find("--initial"), std::string::npos) << blind.failure_reason;
+  }
   CalibrationOptions options;
   Eigen::Isometry3d guess = turnedTwoDegrees(truth);
   guess.linear() = expSO3(Eigen::Vector3d(1, 0, 0) * 8.0 * kDegToRad) * guess.rotation();
