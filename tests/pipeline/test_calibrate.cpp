@@ -108,43 +108,45 @@ TEST(Calibrate, ACameraFarFromTheLidarIsFoundFromAGuess) {
   EXPECT_LT(centre_error, 0.03);
 }
 
-// A VLP-16 walked through a room for ten sweeps, mounted at random, no guess: on its local map the intensity edges
-// (outlines of pictures, doors, shelves) carry the calibration. With the intensity edges of a static rig's scans
-// the same case ended 177 deg off (`bench/accuracy_cases_local_map.txt`, seed 7509).
-TEST(Calibrate, ALocalMapOfASixteenBeamRoomIsCalibratedWithNoGuess) {
+namespace {
+
+// Ten sweeps of a moving rig mounted at random, calibrated on their local map with no guess: rotation and camera
+// centre errors, printed with the status under `label`.
+std::pair<double, double> localMapErrors(const char* label, std::uint64_t seed, sim::SceneKind scene, sim::LidarKind lidar,
+                                         sim::MotionKind motion, int movers = 0) {
   sim::SimulationOptions o;
-  o.seed = 7509;
-  o.scene = sim::SceneKind::Indoor;
-  o.lidar = sim::LidarKind::Vlp16;
-  o.motion = sim::MotionKind::Walk;
+  o.seed = seed;
+  o.scene = scene;
+  o.lidar = lidar;
+  o.motion = motion;
   o.frames = 10;
+  o.movers = movers;
   o.random_extrinsic = true;
   const sim::SimulatedCase c = sim::simulate(o);
-  const mapping::LocalMap map = mapping::buildLocalMap(c.clouds);
-  const CalibrationResult r = calibrate(map.cloud, c.image, *c.camera);
-  const auto [rotation_error, centre_error] = errors(r, c.T_camera_lidar);
-  std::printf("VLP-16 room, local map, no guess: %.3f deg, %.1f cm (%s)\n", rotation_error, 100 * centre_error,
+  const CalibrationResult r = calibrate(mapping::buildLocalMap(c.clouds).cloud, c.image, *c.camera);
+  const auto measured = errors(r, c.T_camera_lidar);
+  std::printf("%s, local map, no guess: %.3f deg, %.1f cm (%s)\n", label, measured.first, 100 * measured.second,
               r.ok ? "ok" : r.failure_reason.c_str());
+  return measured;
+}
+
+}  // namespace
+
+// A VLP-16 walked through a room: on its local map the intensity edges (outlines of pictures, doors, shelves)
+// carry the calibration. With the intensity edges of a static rig's scans the same case ended 177 deg off
+// (`bench/accuracy_cases_local_map.txt`, seed 7509).
+TEST(Calibrate, ALocalMapOfASixteenBeamRoomIsCalibratedWithNoGuess) {
+  const auto [rotation_error, centre_error] =
+      localMapErrors("VLP-16 room", 7509, sim::SceneKind::Indoor, sim::LidarKind::Vlp16, sim::MotionKind::Walk);
   EXPECT_LT(rotation_error, 1.0);
   EXPECT_LT(centre_error, 0.10);
 }
 
+// An HDL-64 driven down a street: with no guess, PnP on wrong intensity matches put the camera 13 m away, and
+// that pose won the verification (reported failed, with that translation).
 TEST(Calibrate, AStreetsLocalMapIsCalibratedWithTheCameraNearTheLidar) {
-  // An HDL-64 driven down a street: with no guess, PnP on wrong intensity matches put the camera 13 m away, and
-  // that pose won the verification (reported failed, with that translation).
-  sim::SimulationOptions o;
-  o.seed = 7601;
-  o.scene = sim::SceneKind::Outdoor;
-  o.lidar = sim::LidarKind::Hdl64;
-  o.motion = sim::MotionKind::Drive;
-  o.frames = 10;
-  o.movers = 3;
-  o.random_extrinsic = true;
-  const sim::SimulatedCase c = sim::simulate(o);
-  const CalibrationResult r = calibrate(mapping::buildLocalMap(c.clouds).cloud, c.image, *c.camera);
-  const auto [rotation_error, centre_error] = errors(r, c.T_camera_lidar);
-  std::printf("HDL-64 street, local map, no guess: %.3f deg, %.1f cm (%s)\n", rotation_error, 100 * centre_error,
-              r.ok ? "ok" : r.failure_reason.c_str());
+  const auto [rotation_error, centre_error] =
+      localMapErrors("HDL-64 street", 7601, sim::SceneKind::Outdoor, sim::LidarKind::Hdl64, sim::MotionKind::Drive, 3);
   EXPECT_LT(rotation_error, 1.0);
   EXPECT_LT(centre_error, 0.10);
 }
