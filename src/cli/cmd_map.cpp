@@ -19,7 +19,7 @@ struct MapArgs {
   std::vector<std::string> clouds;
   std::string out, bin_fields;
   int image_sweep = -1;
-  bool static_rig = false, no_deskew = false;
+  bool static_rig = false, no_deskew = false, sway = false;
   double sweep_period = 0.1;
 };
 
@@ -48,6 +48,7 @@ void run(const MapArgs& args) {
   mapping::LocalMapOptions options;
   if (args.image_sweep >= 0) options.reference_sweep = args.image_sweep;
   options.deskew = !args.no_deskew;
+  options.sway = args.sway;
   options.timing.period_s = args.sweep_period;
   const mapping::LocalMap map = buildMap(std::move(clouds), options, lidar_position);
   writeCloud(out, map.cloud);
@@ -77,6 +78,11 @@ void addMapCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--static", args->static_rig, "The scans come from a rig that did not move: accumulate, do not register");
   cmd->add_flag("--no-deskew", args->no_deskew, "Take the sweeps as already motion-compensated");
+  cmd->add_flag("--sway", args->sway,
+                "A hand-held rig: merge each sweep deskewed under constant acceleration, through the poses of the sweeps "
+                "before and after it, not constant velocity (the sweeps' start and end poses follow a walk's sway better)")
+      ->excludes("--no-deskew")
+      ->excludes("--static");
   cmd->add_option("--sweep-period", args->sweep_period,
                   "Seconds per sweep (one revolution), for the per-point times and the velocity between sweeps")
       ->check(CLI::Range(0.001, 10.0))

@@ -1,5 +1,5 @@
 // The map command end to end: a simulated walk written to disk, its sweeps given as a glob, a map and the
-// trajectory files out; bad input fails with one line naming it.
+// trajectory files out (also merged with --sway); bad input fails with one line naming it.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -62,6 +62,19 @@ TEST(MapCommand, GlobOfSweepsToMapAndTrajectory) {
   int lines = 0;
   while (std::getline(tum, line)) lines += line.empty() || line[0] == '#' ? 0 : 1;
   EXPECT_EQ(lines, 3);
+  // Merged with --sway, the middle sweep (with a neighbour on each side) gets its motion's change, the ends none.
+  ASSERT_EQ(runMap(dir, "--sway --cloud '" + (sweeps / "cloud_*.pcd").string() + "' --out " + (dir / "sway.pcd").string())
+                .exit_code,
+            0);
+  std::ifstream sway_in(dir / "sway_trajectory.json");
+  const nlohmann::json swayed = nlohmann::json::parse(sway_in)["sweeps"];
+  double change = 0;
+  for (int k = 0; k < 6; ++k) {
+    change += std::abs(double(swayed[1]["acceleration"][k]));
+    EXPECT_EQ(double(swayed[0]["acceleration"][k]), 0.0);
+    EXPECT_EQ(double(trajectory["sweeps"][1]["acceleration"][k]), 0.0);
+  }
+  EXPECT_GT(change, 0.0);
 }
 
 TEST(MapCommand, StaticScansFromADirectory) {
@@ -125,6 +138,9 @@ TEST(MapCommand, OneLineErrors) {
   r = runMap(dir, "--cloud " + sweeps.string() + " --image-sweep 7 --out " + (dir / "map.pcd").string());
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.stderr_text.find("--image-sweep: must be in [0, 3)"), std::string::npos) << r.stderr_text;
+  r = runMap(dir, "--cloud " + sweeps.string() + " --sway --no-deskew --out " + (dir / "map.pcd").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.stderr_text.find("--no-deskew excludes --sway"), std::string::npos) << r.stderr_text;
 }
 
 }  // namespace

@@ -78,6 +78,29 @@ TEST(LocalMap, ShortSimulatedWalk) {
   // (tests/mapping_slow); an open issue.
   EXPECT_LT(e.maxTranslation(), 0.05);
   EXPECT_LT(e.maxRotation(), 1.0);
+  // Where the middle sweeps start and end (the first and the last have a neighbour on one side only), against the
+  // simulator's exact poses there: merged under constant acceleration they follow the sway better.
+  LocalMapOptions swaying;
+  swaying.sway = true;
+  const LocalMap swayed = buildLocalMap(c.clouds, swaying);
+  const auto endErrors = [&c](const LocalMap& m) {
+    std::vector<Eigen::Isometry3d> ends, simulated_ends;
+    for (std::size_t k = 1; k + 1 < c.clouds.size(); ++k) {
+      ends.insert(ends.end(), {m.trajectory[k].start(), m.trajectory[k].end()});
+      simulated_ends.insert(simulated_ends.end(), {c.trajectory[k].T_ref_lidar_start, c.trajectory[k].T_ref_lidar_end});
+    }
+    return poseErrors(ends, simulated_ends);
+  };
+  const PoseErrors velocity_ends = endErrors(map), sway_ends = endErrors(swayed);
+  std::printf("middle sweeps' ends at most %.2f cm / %.3f deg off, %.2f cm / %.3f deg with --sway\n",
+              100 * velocity_ends.maxTranslation(), velocity_ends.maxRotation(), 100 * sway_ends.maxTranslation(),
+              sway_ends.maxRotation());
+  // Measured 2.4 cm / 0.31 deg and 2.0 cm / 0.18 deg.
+  EXPECT_LT(sway_ends.maxRotation(), 0.75 * velocity_ends.maxRotation());
+  EXPECT_LT(sway_ends.maxTranslation(), 0.03);
+  EXPECT_TRUE(swayed.trajectory[0].acceleration.isZero());  // no neighbour before it
+  EXPECT_FALSE(swayed.trajectory[1].acceleration.isZero());
+  EXPECT_TRUE(map.trajectory[1].acceleration.isZero());
   EXPECT_FALSE(map.cloud.hasTime());
   EXPECT_TRUE(map.cloud.hasIntensity());
   std::size_t points = 0;
@@ -95,13 +118,14 @@ TEST(LocalMap, RejectsAReferenceSweepOutOfRange) {
 }
 
 // A vehicle frame's sweeps are mapped from their LiDAR and the map put back: every sweep's points, moved into the
-// vehicle frame, must land where they did, at the sweep's start and end (the twist) as at its middle.
+// vehicle frame, must land where they did, at the sweep's start and end (its twist and acceleration) as at its middle.
 TEST(LocalMap, ShiftedMapKeepsEveryPointWhereItWas) {
   LocalMap map;
   map.cloud.points = {Eigen::Vector3f(1, 2, 3)};
   SweepMotion motion;
   motion.T_map_lidar = expSE3((Vector6d() << 0.1, -0.2, 0.3, 1.0, 0.5, -0.2).finished());
   motion.twist << 0.02, -0.01, 0.05, 0.8, 0.1, 0.0;
+  motion.acceleration << -0.004, 0.002, 0.01, 0.05, -0.02, 0.0;
   map.trajectory = {motion};
   const Eigen::Vector3d offset(1.2, -0.4, 1.8), p(4.0, -3.0, 0.5);  // p: a point in the LiDAR's frame
   const LocalMap moved = shifted(map, offset);

@@ -18,8 +18,9 @@ LocalMap twoSweeps() {
   map.removed = 7;
   Vector6d xi;
   xi << 0.01, 0.02, -0.03, 0.5, -0.1, 0.02;
-  map.trajectory.push_back({expSE3(-xi), xi, 0.012, 900, 3});
-  map.trajectory.push_back({Eigen::Isometry3d::Identity(), xi, 0.0, 0, 4});
+  const Vector6d change = (Vector6d() << 0.002, -0.001, 0.0, 0.03, 0.0, -0.01).finished();
+  map.trajectory.push_back({expSE3(-xi), xi, change, 0.012, 900, 3});
+  map.trajectory.push_back({Eigen::Isometry3d::Identity(), xi, Vector6d::Zero(), 0.0, 0, 4});
   return map;
 }
 
@@ -61,6 +62,11 @@ TEST(TrajectoryIo, JsonHoldsStartMidAndEndPoses) {
   const Eigen::Isometry3d end = map.trajectory[0].end();
   for (int r = 0; r < 4; ++r)
     for (int col = 0; col < 4; ++col) EXPECT_NEAR(double(s["T_map_lidar_end"][r][col]), end(r, col), 1e-12);
+  // The end under constant acceleration: half a period's motion and a quarter of its change.
+  const Eigen::Isometry3d expected_end = map.trajectory[0].T_map_lidar * expSE3(0.5 * map.trajectory[0].twist +
+                                                                                 0.25 * map.trajectory[0].acceleration);
+  EXPECT_LT((end.matrix() - expected_end.matrix()).norm(), 1e-12);
+  for (int k = 0; k < 6; ++k) EXPECT_DOUBLE_EQ(double(s["acceleration"][k]), map.trajectory[0].acceleration[k]);
 }
 
 }  // namespace

@@ -50,15 +50,15 @@ class LocalMapper {
  public:
   LocalMapper(const std::vector<PointCloud>& sweeps, const LocalMapOptions& options, std::size_t reference)
       : sweeps_(sweeps), options_(options), reference_(reference), poses_(sweeps.size(), Eigen::Isometry3d::Identity()),
-        twists_(sweeps.size(), Vector6d::Zero()), fits_(sweeps.size()) {
+        twists_(sweeps.size(), Vector6d::Zero()), accelerations_(sweeps.size(), Vector6d::Zero()),
+        fits_(sweeps.size()) {
     if (options.deskew)
       for (const PointCloud& s : sweeps) phases_.push_back(sweepPhases(s, options.timing));
   }
 
   void pass(int index) {
     const bool first = index == 0;
-    if (!first && options_.deskew)
-      for (std::size_t k = 0; k < sweeps_.size(); ++k) twists_[k] = sweepTwist(poses_, k);
+    if (!first && options_.deskew) estimateMotions(false);
     GrowingMap map(options_.map_voxel_m);
     const std::vector<std::size_t> order = registrationOrder(sweeps_.size(), reference_);
     for (std::size_t step = 0; step < order.size(); ++step) {
@@ -79,8 +79,7 @@ class LocalMapper {
   }
 
   LocalMap merge() {
-    if (options_.deskew)
-      for (std::size_t k = 0; k < sweeps_.size(); ++k) twists_[k] = sweepTwist(poses_, k);
+    if (options_.deskew) estimateMotions(options_.sway);
     std::vector<PointCloud> clouds;
     for (std::size_t k = 0; k < sweeps_.size(); ++k) clouds.push_back(deskewed(k));
     if (options_.progress) options_.progress("moving points", 0.0);
@@ -100,7 +99,7 @@ class LocalMapper {
       for (Eigen::Vector3f& p : kept.points) p = T * p;
       kept.time.clear();  // the map is motion-compensated: per-point times no longer mean anything
       result.cloud.append(kept);
-      SweepMotion motion{poses_[k], twists_[k], fits_[k].rms_m, fits_[k].correspondences, 0};
+      SweepMotion motion{poses_[k], twists_[k], accelerations_[k], fits_[k].rms_m, fits_[k].correspondences, 0};
       if (options_.remove_moving) motion.removed = vote.removed_per_scan[k];
       result.trajectory.push_back(motion);
     }
@@ -109,7 +108,19 @@ class LocalMapper {
 
  private:
   PointCloud deskewed(std::size_t k) const {
-    return options_.deskew ? deskew(sweeps_[k], phases_[k], twists_[k]) : sweeps_[k];
+    return options_.deskew ? deskew(sweeps_[k], phases_[k], twists_[k], accelerations_[k]) : sweeps_[k];
+  }
+
+  // Each sweep's motion from the mid-sweep poses around it; its change only for the map. Merged under constant
+  // acceleration, the sweeps of 15 simulated walks ended 0.11-0.25 deg (mean) from their simulated poses instead
+  // of 0.16-0.31; registered under it too, a 10-sweep drive's mid-sweep poses moved up to 0.12 deg off instead of
+  // 0.1 (a second difference of registered poses is noisier than the first). On a drive the change is that noise,
+  // hence optional.
+  void estimateMotions(bool with_acceleration) {
+    for (std::size_t k = 0; k < sweeps_.size(); ++k) {
+      twists_[k] = sweepTwist(poses_, k);
+      accelerations_[k] = with_acceleration ? sweepAcceleration(poses_, k) : Vector6d::Zero();
+    }
   }
 
   // The registered neighbour on the reference side, and the one beyond it.
@@ -149,7 +160,7 @@ class LocalMapper {
   std::size_t reference_;
   std::vector<std::vector<double>> phases_;
   std::vector<Eigen::Isometry3d> poses_;  ///< T_map_lidar at mid-sweep
-  std::vector<Vector6d> twists_;
+  std::vector<Vector6d> twists_, accelerations_;
   std::vector<IcpResult> fits_;
 };
 
@@ -176,6 +187,7 @@ LocalMap shifted(LocalMap map, const Eigen::Vector3d& offset) {
     motion.T_map_lidar = by * motion.T_map_lidar * by.inverse();
     // The body-frame twist seen from the moved origin (its adjoint): the turn adds a velocity about it.
     motion.twist.tail<3>() += offset.cross(motion.twist.head<3>());
+    motion.acceleration.tail<3>() += offset.cross(motion.acceleration.head<3>());
   }
   return map;
 }

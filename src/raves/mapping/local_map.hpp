@@ -1,9 +1,9 @@
 #pragma once
 // A local map from consecutive sweeps of a moving spinning LiDAR (the paper's III-B): each sweep is deskewed
-// under constant velocity, registered scan-to-map by point-to-plane ICP in order of distance from the
-// reference sweep, and the registered sweeps are merged in the reference sweep's frame, without the points
-// of moving objects. Registration and deskewing alternate over a few passes, each pass deskewing with the
-// velocities of the previous one.
+// under constant velocity, registered scan-to-map by point-to-plane ICP in order of distance from the reference
+// sweep, and the registered sweeps are merged in the reference sweep's frame, without the points of moving
+// objects. Registration and deskewing alternate over a few passes, each pass deskewing with the velocities of
+// the previous one.
 #include <Eigen/Geometry>
 #include <functional>
 #include <optional>
@@ -23,6 +23,9 @@ struct LocalMapOptions {
   std::optional<int> reference_sweep;  ///< the map's frame; default floor(count / 2), as `simulate` images
   SweepTiming timing;
   bool deskew = true;
+  /// Merge the sweeps deskewed under constant acceleration, through their neighbours' mid-sweep poses, for a
+  /// hand-held rig's sway (registration stays at constant velocity; see estimateMotions in local_map.cpp).
+  bool sway = false;
   int passes = 2;
   float registration_voxel_m = 0.25f;  ///< source points of each registration, one per voxel
   float map_voxel_m = 0.2f;            ///< registration target, one point per voxel
@@ -37,11 +40,12 @@ struct LocalMapOptions {
 struct SweepMotion {
   Eigen::Isometry3d T_map_lidar = Eigen::Isometry3d::Identity();  ///< at mid-sweep
   Vector6d twist = Vector6d::Zero();  ///< body-frame motion over one sweep period (see deskew.hpp)
+  Vector6d acceleration = Vector6d::Zero();  ///< its change (deskew.hpp); zero unless merged with `sway`
   double rms_m = 0;                   ///< point-to-plane RMS of its registration (0 for the reference)
   std::size_t correspondences = 0;
   std::size_t removed = 0;            ///< its points dropped as moving
-  Eigen::Isometry3d start() const { return T_map_lidar * expSE3(-0.5 * twist); }
-  Eigen::Isometry3d end() const { return T_map_lidar * expSE3(0.5 * twist); }
+  Eigen::Isometry3d start() const { return T_map_lidar * expSE3(-0.5 * twist + 0.25 * acceleration); }
+  Eigen::Isometry3d end() const { return T_map_lidar * expSE3(0.5 * twist + 0.25 * acceleration); }
 };
 
 struct LocalMap {

@@ -36,6 +36,7 @@ void writeTrajectoryJson(const std::filesystem::path& path, const LocalMap& map)
                       {"T_map_lidar_start", rowMajor(m.start())},
                       {"T_map_lidar_end", rowMajor(m.end())},
                       {"twist", std::vector<double>(m.twist.data(), m.twist.data() + 6)},
+                      {"acceleration", std::vector<double>(m.acceleration.data(), m.acceleration.data() + 6)},
                       {"rms_m", m.rms_m},
                       {"correspondences", m.correspondences},
                       {"removed_points", m.removed}});
