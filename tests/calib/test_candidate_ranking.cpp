@@ -76,5 +76,18 @@ TEST(CandidateRanking, PosesOfTheWinnersBasinAreNoRunnerUp) {
   EXPECT_DOUBLE_EQ(d.runner_up_edge_score, 0.0);
 }
 
+TEST(CandidateRanking, EdgeRivalsAreOnePerBasinBestFirst) {
+  const JudgedPose winner = pose(0, 0.05);
+  const std::vector<JudgedPose> others = {
+      pose(2, 0.049),    // the winner's basin
+      pose(90, 0.03),    // a rival basin ...
+      pose(95, 0.04),    // ... whose best this is
+      pose(180, 0.02),   // aligns less than half as well: no rival
+      pose(150, 0.026),  // just more than half as well
+  };
+  EXPECT_EQ(edgeRivals(winner, others, RankingOptions{}), (Order{2, 4}));
+  EXPECT_TRUE(edgeRivals(pose(0, 0.05), {pose(90, 0.02)}, RankingOptions{}).empty());
+}
+
 }  // namespace
 }  // namespace raves

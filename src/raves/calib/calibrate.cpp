@@ -289,10 +289,24 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     std::optional<GuidedEvidence> guided;
     OptimisationResult refined;
   };
+  // Guided matching can follow wrong matches away from a right pose (on a simulated local map, 10 matches took a
+  // pose 0.25 deg off to 2.4 deg / 28 cm off, where the held-out edges aligned 0.39 times as well): its pose is
+  // taken only where the edges do not flatly contradict it. Poses it brought nearer the truth aligned them 0.94-3
+  // times as well as where it began on 13 local maps, but 0.65 times on a semi-structured dense scan, where the
+  // pose it left (3.6 deg / 57 cm off) aligned better than the truth.
+  constexpr double kMinGuidedAlignment = 0.5;
+  auto guidedFrom = [&](const Eigen::Isometry3d& start) -> std::optional<GuidedEvidence> {
+    if (!options.guided_matching) return std::nullopt;
+    auto guided = guidedEvidence(guided_pairs, camera, start);
+    if (guided && combinedScore(held_out_fine, guided->T_camera_lidar) <
+                      kMinGuidedAlignment * combinedScore(held_out_fine, start))
+      return std::nullopt;
+    return guided;
+  };
   auto finalEstimate = [&](const Eigen::Isometry3d& verified_pose, const EdgeRefinementOptions& how) {
     FinalEstimate estimate{verified_pose, {}, std::nullopt, {}};
     const EdgeRefinementOptions* refinement = &how;
-    if (options.guided_matching) estimate.guided = guidedEvidence(guided_pairs, camera, verified_pose);
+    estimate.guided = guidedFrom(verified_pose);
     if (estimate.guided) {
       estimate.start = estimate.guided->T_camera_lidar;
       estimate.points = estimate.guided->points;
@@ -339,7 +353,33 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   result.statistics["alignment_per_visible_point"] = best.score_per_visible;
   std::vector<JudgedPose> others;
   for (std::size_t i = 1; i < verified.size(); ++i) others.push_back(judged(verified[i]));
-  const Distinctness distinctness = judgeDistinctness(judged(best), others, ranking);
+  Distinctness distinctness = judgeDistinctness(judged(best), others, ranking);
+  // Where guided matching confirmed the winner from both starts it judges the rivals too: a basin whose edges
+  // keep the winner from standing apart is no rival when guided matching from it confirms no pose outside the
+  // winner's basin (on 13 photo-like simulated local maps it confirmed none of 113 verified poses 5-180 deg off
+  // the truth; from 17 within 5 deg it confirmed 11 within 0.3 deg / 6 cm of it, and one 2.4 deg off, which the
+  // edges now reject). The best few rival basins are tried; any left untried keeps the winner from standing apart.
+  constexpr std::size_t kMaxRivalsTried = 4;
+  if (!distinctness.distinct && guided_repeated) {
+    const Eigen::Matrix3d R_best = best.refined.T_camera_lidar.rotation();
+    std::vector<Eigen::Isometry3d> rivals;
+    for (const std::size_t i : edgeRivals(judged(best), others, ranking))
+      rivals.push_back(verified[i + 1].refined.T_camera_lidar);
+    if (rivals.size() <= kMaxRivalsTried) {
+      int ruled_out = 0;
+      for (const Eigen::Isometry3d& rival : rivals) {
+        const auto guided = guidedFrom(rival);
+        if (guided && rotationAngleDeg(guided->T_camera_lidar.rotation() * R_best.transpose()) > ranking.distinct_deg)
+          continue;
+        std::erase_if(others, [&](const JudgedPose& p) {
+          return rotationAngleDeg(p.R_camera_lidar * rival.rotation().transpose()) <= ranking.distinct_deg;
+        });
+        ++ruled_out;
+      }
+      result.statistics["rival_basins_ruled_out_by_matches"] = ruled_out;
+      distinctness = judgeDistinctness(judged(best), others, ranking);
+    }
+  }
   result.statistics["runner_up_score"] = distinctness.runner_up_edge_score;
   if (distinctness.runner_up_edge_score > 0)
     result.statistics["runner_up_angle_deg"] = distinctness.runner_up_angle_deg;

@@ -58,4 +58,23 @@ Distinctness judgeDistinctness(const JudgedPose& winner, const std::vector<Judge
   return d;
 }
 
+std::vector<std::size_t> edgeRivals(const JudgedPose& winner, const std::vector<JudgedPose>& others,
+                                    const RankingOptions& options) {
+  std::vector<std::size_t> blocking;
+  for (std::size_t i = 0; i < others.size(); ++i)
+    if (angleDeg(others[i].R_camera_lidar, winner.R_camera_lidar) > options.distinct_deg &&
+        options.min_edge_margin * others[i].edge_score > winner.edge_score)
+      blocking.push_back(i);
+  std::stable_sort(blocking.begin(), blocking.end(),
+                   [&](std::size_t a, std::size_t b) { return others[a].edge_score > others[b].edge_score; });
+  std::vector<std::size_t> rivals;
+  for (const std::size_t i : blocking) {
+    const bool basin_taken = std::any_of(rivals.begin(), rivals.end(), [&](std::size_t r) {
+      return angleDeg(others[i].R_camera_lidar, others[r].R_camera_lidar) <= options.distinct_deg;
+    });
+    if (!basin_taken) rivals.push_back(i);
+  }
+  return rivals;
+}
+
 }  // namespace raves

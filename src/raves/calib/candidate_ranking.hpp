@@ -47,4 +47,9 @@ struct Distinctness {
 Distinctness judgeDistinctness(const JudgedPose& winner, const std::vector<JudgedPose>& others,
                                const RankingOptions& options);
 
+/// The poses of `others` that keep `winner` from standing apart by the edges: of other basins, aligning more than
+/// 1 / min_edge_margin times as well. One index per basin, its best by the edges; best first.
+std::vector<std::size_t> edgeRivals(const JudgedPose& winner, const std::vector<JudgedPose>& others,
+                                    const RankingOptions& options);
+
 }  // namespace raves
