@@ -360,25 +360,22 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // the truth; from 17 within 5 deg it confirmed 11 within 0.3 deg / 6 cm of it, and one 2.4 deg off, which the
   // edges now reject). The best few rival basins are tried; any left untried keeps the winner from standing apart.
   constexpr std::size_t kMaxRivalsTried = 4;
-  if (!distinctness.distinct && guided_repeated) {
+  const std::vector<std::size_t> rivals = edgeRivals(judged(best), others, ranking);  // indices into `others`
+  if (!distinctness.distinct && guided_repeated && rivals.size() <= kMaxRivalsTried) {
     const Eigen::Matrix3d R_best = best.refined.T_camera_lidar.rotation();
-    std::vector<Eigen::Isometry3d> rivals;
-    for (const std::size_t i : edgeRivals(judged(best), others, ranking))
-      rivals.push_back(verified[i + 1].refined.T_camera_lidar);
-    if (rivals.size() <= kMaxRivalsTried) {
-      int ruled_out = 0;
-      for (const Eigen::Isometry3d& rival : rivals) {
-        const auto guided = guidedFrom(rival);
-        if (guided && rotationAngleDeg(guided->T_camera_lidar.rotation() * R_best.transpose()) > ranking.distinct_deg)
-          continue;
-        std::erase_if(others, [&](const JudgedPose& p) {
-          return rotationAngleDeg(p.R_camera_lidar * rival.rotation().transpose()) <= ranking.distinct_deg;
-        });
-        ++ruled_out;
-      }
-      result.statistics["rival_basins_ruled_out_by_matches"] = ruled_out;
-      distinctness = judgeDistinctness(judged(best), others, ranking);
+    int ruled_out = 0;
+    for (const std::size_t i : rivals) {
+      const Eigen::Isometry3d& rival = verified[i + 1].refined.T_camera_lidar;
+      const auto guided = guidedFrom(rival);
+      if (guided && rotationAngleDeg(guided->T_camera_lidar.rotation() * R_best.transpose()) > ranking.distinct_deg)
+        continue;
+      std::erase_if(others, [&](const JudgedPose& p) {
+        return rotationAngleDeg(p.R_camera_lidar * rival.rotation().transpose()) <= ranking.distinct_deg;
+      });
+      ++ruled_out;
     }
+    result.statistics["rival_basins_ruled_out_by_matches"] = ruled_out;
+    distinctness = judgeDistinctness(judged(best), others, ranking);
   }
   result.statistics["runner_up_score"] = distinctness.runner_up_edge_score;
   if (distinctness.runner_up_edge_score > 0)
