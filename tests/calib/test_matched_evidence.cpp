@@ -53,3 +53,14 @@ TEST(MatchedEvidence, OnlyMatchesThePoseAgreesWithBecomePointFactors) {
   EXPECT_EQ(factors.points[0].q_image, matches[0].q_image);
   EXPECT_EQ(factors.points[0].kind, FeatureKind::IntensityPoint);
 }
+
+TEST(MatchedEvidence, GuidedMatchingNarrowsInProportionBelowPhotoLikeDensity) {
+  const int photo_like_width = GuidedMatchingOptions{}.max_image_width;
+  EXPECT_EQ(guidedMatchingFor(2 * kPhotoLikeDensity).max_image_width, photo_like_width);
+  EXPECT_EQ(guidedMatchingFor(kPhotoLikeDensity).max_image_width, photo_like_width);
+  EXPECT_EQ(guidedMatchingFor(kPhotoLikeDensity / 2).max_image_width, photo_like_width / 2);
+  // Matched at half the width, its inlier threshold is twice as many pixels of a photo-like-width image.
+  const PinholeCamera camera(photo_like_width, 720, 900, 900, photo_like_width / 2.0, 360);
+  EXPECT_DOUBLE_EQ(guidedInlierPx(camera, guidedMatchingFor(kPhotoLikeDensity / 2)),
+                   2 * guidedInlierPx(camera, guidedMatchingFor(kPhotoLikeDensity)));
+}

@@ -275,11 +275,12 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   clock.lap("verify");
 
   Verified& best = verified.front();
-  // The final estimate uses every edge, from the verified pose, refined as that pose was. On photo-like clouds
-  // guided matching first moves the pose and the refinement runs at full resolution only: the edges converge from
-  // within about 0.3 deg of the truth (measured on simulated dense scans), the PnP pose is there, and the coarse
-  // levels would only add their bias. The matches the pose agrees with join as intensity point factors (the
-  // paper's third feature type): those of guided matching and those of the matching route.
+  // The final estimate uses every edge, from the verified pose, refined as that pose was. Where the clouds are
+  // dense enough (accumulations, local maps), guided matching first moves the pose and the refinement runs at full
+  // resolution only: the edges converge from within about 0.3 deg of the truth (measured on simulated dense
+  // scans), the PnP pose is there, and the coarse levels would only add their bias. The matches the pose agrees
+  // with join as intensity point factors (the paper's third feature type): those of guided matching and those of
+  // the matching route.
   const double agreeing_px = 4e-3 * camera.width();
   std::vector<GuidedPair> guided_pairs;
   for (std::size_t i = 0; i < pairs.size(); ++i) guided_pairs.push_back({&evidence[i]->cloud, pairs[i].image});
@@ -294,12 +295,19 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // taken only where the edges do not flatly contradict it. Poses it brought nearer the truth aligned them 0.94-3
   // times as well as where it began on 13 local maps, but 0.65 times on a semi-structured dense scan, where the
   // pose it left (3.6 deg / 57 cm off) aligned better than the truth.
-  constexpr double kMinGuidedAlignment = 0.5;
+  // Matched narrower on sparser clouds, it must not lose the intensities' information either: on 19 simulated
+  // 16-beam local maps, the one move that kept the edges (0.56 times) but went wrong (0.31 deg off to 2.9 deg /
+  // 1 m) kept 0.83 of it; the right moves 0.98-1.25, among them one from 5.2 deg / 95 cm off to 0.13 deg (moves
+  // within the bounds but away from the truth, 0.13 to 0.85 deg, kept 0.96-1.09).
+  constexpr double kMinGuidedAlignment = 0.5, kMinGuidedInformation = 0.9;
   auto guidedFrom = [&](const Eigen::Isometry3d& start) -> std::optional<GuidedEvidence> {
     if (!options.guided_matching) return std::nullopt;
     auto guided = guidedEvidence(guided_pairs, camera, start);
-    if (guided && combinedScore(held_out_fine, guided->T_camera_lidar) <
-                      kMinGuidedAlignment * combinedScore(held_out_fine, start))
+    if (!guided) return guided;
+    const double alignment = combinedScore(held_out_fine, guided->T_camera_lidar);
+    if (alignment < kMinGuidedAlignment * combinedScore(held_out_fine, start)) return std::nullopt;
+    if (guided->narrowed && informed &&
+        informationBits(guided->T_camera_lidar) < kMinGuidedInformation * informationBits(start))
       return std::nullopt;
     return guided;
   };
@@ -399,7 +407,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   Eigen::Vector3d slides = indistinguishableShifts(held_out_fine, best.refined.T_camera_lidar);
   // Point matches pin the centre too: it can move no farther than both kinds of evidence allow. Guided matches are
   // as precise as guided matching's inlier threshold (sub-pixel peaks: 0.67-1.12 px RMS on dense simulated scans).
-  const double matched_px = final_estimate.guided ? guidedInlierPx(camera) : agreeing_px;
+  const double matched_px = final_estimate.guided ? final_estimate.guided->inlier_px : agreeing_px;
   if (!points.points.empty())
     slides = slides.cwiseMin(indistinguishableShifts(points, camera, best.refined.T_camera_lidar, matched_px));
   // Guided matches anchor the translation one edge type alone would leave to slide (on a dense simulated scene,

@@ -37,13 +37,23 @@ MatchedEvidence matchedEvidence(const PointCloud& cloud, const ImageU8& image, c
   return evidence;
 }
 
+GuidedMatchingOptions guidedMatchingFor(double density) {
+  GuidedMatchingOptions options;
+  if (density < kPhotoLikeDensity)
+    options.max_image_width = int(std::lround(options.max_image_width * (density / kPhotoLikeDensity)));
+  return options;
+}
+
 std::optional<GuidedEvidence> guidedEvidence(const std::vector<GuidedPair>& pairs, const CameraModel& camera,
                                              const Eigen::Isometry3d& T_camera_lidar) {
-  for (const GuidedPair& p : pairs)
-    if (angularDensity(*p.cloud) < kPhotoLikeDensity) return std::nullopt;
-  const auto guided = guidedPose(pairs, camera, T_camera_lidar);
+  double density = kPhotoLikeDensity;
+  for (const GuidedPair& p : pairs) density = std::min(density, angularDensity(*p.cloud));
+  if (density < kMinGuidedDensity) return std::nullopt;
+  const GuidedMatchingOptions options = guidedMatchingFor(density);
+  const auto guided = guidedPose(pairs, camera, T_camera_lidar, options);
   if (!guided) return std::nullopt;
-  GuidedEvidence evidence{guided->T_camera_lidar, {}, guided->rounds};
+  GuidedEvidence evidence{guided->T_camera_lidar, {}, guided->rounds, guidedInlierPx(camera, options),
+                          density < kPhotoLikeDensity};
   for (const LiftedMatch& m : guided->inliers)
     evidence.points.points.push_back({m.p_lidar, m.q_image, FeatureKind::IntensityPoint, m.view});
   return evidence;
