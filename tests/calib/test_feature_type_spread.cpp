@@ -19,7 +19,7 @@ TEST(FeatureTypeSpread, SmallWhereTheTypesAgree) {
   ASSERT_GT(edges.depth.size(), 500u);
   ASSERT_GT(edges.intensity.size(), 500u);
   const EdgePyramid pyramid(c.image, *c.camera);
-  const Vector6d spread = featureTypeSpread({{edges.groups(), &pyramid}}, c.T_camera_lidar, {});
+  const Vector6d spread = featureTypeSpread({{edges.groups(), &pyramid}}, c.T_camera_lidar, {}).value();
   std::printf("spread at the truth: %.3f deg, %.2f cm\n", rotationSpreadDeg(spread), 100 * spread.tail<3>().norm());
   EXPECT_LT(rotationSpreadDeg(spread), 0.25);
   EXPECT_LT(spread.tail<3>().norm(), 0.03);
@@ -38,7 +38,7 @@ TEST(FeatureTypeSpread, ShowsTheBiasOfOneType) {
   const sim::SimulatedCase c = test::denseIndoorScene();
   const LidarEdges edges = withBiasedPlaneEdges(c.clouds.front());
   const EdgePyramid pyramid(c.image, *c.camera);
-  const Vector6d spread = featureTypeSpread({{edges.groups(), &pyramid}}, c.T_camera_lidar, {});
+  const Vector6d spread = featureTypeSpread({{edges.groups(), &pyramid}}, c.T_camera_lidar, {}).value();
   std::printf("spread with the plane edges turned 0.8 deg: %.3f deg, %.2f cm\n", rotationSpreadDeg(spread),
               100 * spread.tail<3>().norm());
   EXPECT_GT(rotationSpreadDeg(spread), 0.4);
@@ -57,11 +57,22 @@ TEST(FeatureTypeSpread, AnAnchorHoldsThePose) {
     if (pixel && c.camera->inImage(*pixel)) anchor.points.push_back({p, *pixel, FeatureKind::IntensityPoint, 0});
   }
   ASSERT_GE(anchor.points.size(), 100u);
-  const Vector6d loose = featureTypeSpread({{edges.groups(), &pyramid}}, c.T_camera_lidar, {});
-  const Vector6d anchored = featureTypeSpread({{edges.groups(), &pyramid}}, c.T_camera_lidar, {}, anchor);
+  const Vector6d loose = featureTypeSpread({{edges.groups(), &pyramid}}, c.T_camera_lidar, {}).value();
+  const Vector6d anchored = featureTypeSpread({{edges.groups(), &pyramid}}, c.T_camera_lidar, {}, anchor).value();
   std::printf("spread without / with the anchor: %.3f / %.3f deg\n", rotationSpreadDeg(loose),
               rotationSpreadDeg(anchored));
   EXPECT_LT(rotationSpreadDeg(anchored), 0.5 * rotationSpreadDeg(loose));
+}
+
+// With the intensity edges left out, the plane intersections have no second type to be checked against.
+TEST(FeatureTypeSpread, OneTypeAloneHasNothingToDisagreeWith) {
+  const sim::SimulatedCase c = test::denseIndoorScene();
+  const LidarEdges edges = extractLidarEdges(c.clouds.front());
+  ASSERT_GT(edges.depth.size(), 500u);
+  const EdgePyramid pyramid(c.image, *c.camera);
+  const std::vector<EdgeGroup> depth_only{{&edges.depth, FeatureKind::DepthEdge}};
+  EXPECT_FALSE(featureTypeSpread({{depth_only, &pyramid}}, c.T_camera_lidar, {}).has_value());
+  EXPECT_TRUE(featureTypeSpread({{edges.groups(), &pyramid}}, c.T_camera_lidar, {}).has_value());
 }
 
 }  // namespace

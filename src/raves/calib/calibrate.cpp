@@ -412,8 +412,9 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     slides = slides.cwiseMin(indistinguishableShifts(points, camera, best.refined.T_camera_lidar, matched_px));
   // Guided matches anchor the translation one edge type alone would leave to slide (on a dense simulated scene,
   // from a right answer 0.8 cm off the truth, one edge type refined alone moved the camera centre 22 cm).
-  const Vector6d spread =
+  const std::optional<Vector6d> type_spread =
       featureTypeSpread(all_edges, best.refined.T_camera_lidar, refine, final_estimate.guided ? points : FactorSet{});
+  const Vector6d spread = type_spread.value_or(Vector6d::Zero());
   Vector6d widen = Vector6d::Ones();
   for (int k = 0; k < 6; ++k) {
     const double sd = std::sqrt(std::max(best.refined.covariance(k, k), 1e-12));
@@ -482,6 +483,11 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
                                       "its {} axis with about the same alignment; more scenes (--pair) or a local "
                                       "map (--local-map) would pin it",
                                       100 * slides[loosest_axis], "xyz"[loosest_axis]));
+  // Of 35 answers accepted on 88 simulated dense scans, local maps and single sweeps, each had a second type to check
+  // it but one: a 16-beam room map accepted 1.02 deg off (its restart had moved 0.32 deg, the right ones' 0-0.15).
+  if (!type_spread)
+    return failed(result, "no second feature type checks the pose: refined alone, only one type keeps enough of "
+                          "its edges on image edges");
   const double spread_deg = spread.head<3>().norm() * kRadToDeg, spread_m = spread.tail<3>().norm();
   if (spread_deg > kMaxSpreadDeg || spread_m > kMaxSpreadM)
     return failed(result, fmt::format("the feature types disagree: refined on one type alone the pose moves {:.2f} "

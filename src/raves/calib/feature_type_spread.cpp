@@ -4,7 +4,7 @@
 
 namespace raves {
 
-Vector6d featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Isometry3d& T,
+std::optional<Vector6d> featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Isometry3d& T,
                            const EdgeRefinementOptions& refinement, const FactorSet& anchor,
                            const FeatureTypeSpreadOptions& options) {
   EdgeRefinementOptions alone = refinement;
@@ -29,7 +29,8 @@ Vector6d featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Iso
     difference << rotation, translation;
     spread = spread.cwiseMax(difference.cwiseAbs());
   }
-  return refined_types >= 2 ? spread : Vector6d::Zero();
+  if (refined_types < 2) return std::nullopt;
+  return spread;
 }
 
 }  // namespace raves

@@ -3,6 +3,7 @@
 // edge points about their lines, so it claims hundredths of a degree even where one feature type (plane
 // intersections fitted to a few rings, say) pulls the rotation a degree away from another: the errors on real
 // sweeps are biases, not noise. Refining on each type alone from the result shows that pull.
+#include <optional>
 #include <vector>
 
 #include "raves/calib/refine_edges.hpp"
@@ -18,9 +19,9 @@ struct FeatureTypeSpreadOptions {
 /// Per axis ([rotation rad, translation m], camera frame, as the covariance), the largest absolute difference
 /// between `T_camera_lidar` and a refinement from it at full resolution on one edge group alone (group k of
 /// every pair at once) together with `anchor`: point matches that pin what one edge type alone would leave
-/// loose, so that the spread shows disagreement rather than the slide of a weak direction. Zero when fewer than
-/// two groups have enough features to disagree.
-Vector6d featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Isometry3d& T_camera_lidar,
+/// loose, so that the spread shows disagreement rather than the slide of a weak direction. Nothing when fewer
+/// than two groups have enough features to disagree: the pose then has no second type to check it.
+std::optional<Vector6d> featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Isometry3d& T_camera_lidar,
                            const EdgeRefinementOptions& refinement, const FactorSet& anchor = {},
                            const FeatureTypeSpreadOptions& options = {});
 
