@@ -68,45 +68,31 @@ class Builder {
   }
 
   // ---- primitives ----
-  void box(V3 centre, V3 half, float yaw, int mat, const char* label) {
+  static Primitive primitive(Shape shape, const Eigen::Matrix3f& R, V3 position, V3 size, int mat) {
     Primitive p;
-    p.shape = Shape::Box;
-    p.rotation = yawRotation(yaw);
-    p.position = centre;
-    p.size = half;
+    p.shape = shape;
+    p.rotation = R;
+    p.position = position;
+    p.size = size;
     p.material = mat;
-    s_.add(p, label);
+    return p;
+  }
+  void box(V3 centre, V3 half, float yaw, int mat, const char* label) {
+    s_.add(primitive(Shape::Box, yawRotation(yaw), centre, half, mat), label);
   }
   void quad(V3 centre, const Eigen::Matrix3f& R, float hx, float hy, int mat, const char* label) {
-    Primitive p;
-    p.shape = Shape::Quad;
-    p.rotation = R;
-    p.position = centre;
-    p.size = V3(hx, hy, 0);
-    p.material = mat;
-    s_.add(p, label);
+    s_.add(primitive(Shape::Quad, R, centre, V3(hx, hy, 0), mat), label);
   }
   void cylinder(V3 base, V3 axis, float r, float h, int mat, const char* label, bool caps = true,
                 float arc_begin = -kPi, float arc_end = kPi) {
-    Primitive p;
-    p.shape = Shape::Cylinder;
-    p.rotation = frameWithZ(axis, V3::UnitX());
-    p.position = base;
-    p.size = V3(r, r, h);
+    Primitive p = primitive(Shape::Cylinder, frameWithZ(axis, V3::UnitX()), base, V3(r, r, h), mat);
     p.caps = caps;
     p.arc_begin = arc_begin;
     p.arc_end = arc_end;
-    p.material = mat;
     s_.add(p, label);
   }
   void ellipsoid(V3 centre, V3 radii, float yaw, int mat, const char* label) {
-    Primitive p;
-    p.shape = Shape::Ellipsoid;
-    p.rotation = yawRotation(yaw);
-    p.position = centre;
-    p.size = radii;
-    p.material = mat;
-    s_.add(p, label);
+    s_.add(primitive(Shape::Ellipsoid, yawRotation(yaw), centre, radii, mat), label);
   }
   // Upright things on walls: local z = `normal` (horizontal), local y up, local x along the wall.
   static Eigen::Matrix3f wallFrame(V3 normal) {
