@@ -5,8 +5,8 @@
 namespace raves {
 
 std::optional<Vector6d> featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Isometry3d& T,
-                           const EdgeRefinementOptions& refinement, const FactorSet& anchor,
-                           const FeatureTypeSpreadOptions& options) {
+                                          const EdgeRefinementOptions& refinement, const FactorSet& anchor,
+                                          const FeatureTypeSpreadOptions& options) {
   EdgeRefinementOptions alone = refinement;
   alone.start_level = 0;  // the result is already in the basin; coarse levels would add their own bias
   std::size_t group_count = 0;

@@ -21,8 +21,9 @@ struct FeatureTypeSpreadOptions {
 /// every pair at once) together with `anchor`: point matches that pin what one edge type alone would leave
 /// loose, so that the spread shows disagreement rather than the slide of a weak direction. Nothing when fewer
 /// than two groups have enough features to disagree: the pose then has no second type to check it.
-std::optional<Vector6d> featureTypeSpread(const std::vector<PairEdges>& pairs, const Eigen::Isometry3d& T_camera_lidar,
-                           const EdgeRefinementOptions& refinement, const FactorSet& anchor = {},
-                           const FeatureTypeSpreadOptions& options = {});
+std::optional<Vector6d> featureTypeSpread(const std::vector<PairEdges>& pairs,
+                                          const Eigen::Isometry3d& T_camera_lidar,
+                                          const EdgeRefinementOptions& refinement, const FactorSet& anchor = {},
+                                          const FeatureTypeSpreadOptions& options = {});
 
 }  // namespace raves
