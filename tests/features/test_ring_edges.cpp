@@ -1,4 +1,4 @@
-// Ring-wise depth discontinuities and creases, and ring estimation, on synthetic spinning sweeps.
+// Ring-wise depth discontinuities, creases and intensity steps, and ring estimation, on synthetic spinning sweeps.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -138,6 +138,61 @@ TEST(RingEdges, FlatFloorHasNoEdges) {
   const PointCloud cloud = test::spinningScan(scene, test::vlp16Elevations(), 0.2f, 0.01f);
   const auto edges = extractRingEdges(cloud);
   EXPECT_LE(edges.edges.size(), 3u);
+}
+
+// An HDL-64-like sweep over an endless floor with a painted line 15 cm wide along x at y = 1.5 m; intensities
+// 0.3 (floor) and 0.7 (paint) times `scale`, with 5 % noise, or uniformly random where `foliage`.
+PointCloud paintedFloorSweep(float scale, bool foliage = false) {
+  test::BoxScene scene;
+  scene.sensor = {0, 0, 1.7f};
+  scene.box_min = scene.box_max = Eigen::Vector3f(100, 100, -5);
+  scene.wall_x = 1000.0f;
+  PointCloud cloud = test::spinningScan(scene, test::hdl64Elevations(), 0.2f, 0.01f);
+  std::mt19937 gen(5);
+  std::normal_distribution<float> noise(1.0f, 0.05f);
+  std::uniform_real_distribution<float> random(0.1f, 0.5f);
+  for (const auto& p : cloud.points) {
+    const bool paint = std::abs(p.y() - 1.5f) < 0.075f;
+    cloud.intensity.push_back(scale * (foliage ? random(gen) : (paint ? 0.7f : 0.3f) * noise(gen)));
+  }
+  return cloud;
+}
+
+TEST(RingEdges, IntensityStepsOutlineThePaintOnAnyIntensityScale) {
+  RingEdgeOptions options;
+  options.intensity_changes = true;
+  for (const float scale : {1.0f, 255.0f}) {
+    const RingEdges edges = extractRingEdges(paintedFloorSweep(scale), options);
+    int on_outline = 0, along_line = 0, elsewhere = 0;
+    for (const auto& e : edges.edges) {
+      if (e.kind != EdgeKind::IntensityChange) continue;
+      const float off = std::min(std::abs(e.point.y() - 1.425f), std::abs(e.point.y() - 1.575f));
+      if (off > 0.03f) {
+        ++elsewhere;
+        continue;
+      }
+      ++on_outline;
+      if (e.hasDirection() && std::abs(e.direction.x()) > kCos10) ++along_line;
+    }
+    // Rings within about 16 m of the sensor have 4 points on the paint on both sides of it, ahead and behind.
+    EXPECT_GE(on_outline, 100) << "scale " << scale;
+    EXPECT_GE(along_line, on_outline * 8 / 10) << "scale " << scale;
+    EXPECT_LE(elsewhere, 2) << "scale " << scale;
+    EXPECT_EQ(edges.intensity_changes, std::size_t(on_outline + elsewhere));
+  }
+}
+
+TEST(RingEdges, NoisyIntensityOrNoneAskedForGivesNoIntensitySteps) {
+  RingEdgeOptions options;
+  options.intensity_changes = true;
+  const PointCloud noisy = paintedFloorSweep(1.0f, true);
+  const RingEdges on_noise = extractRingEdges(noisy, options);
+  EXPECT_LT(on_noise.intensity_changes, noisy.size() / 200);
+  const auto repeated = std::count_if(on_noise.edges.begin(), on_noise.edges.end(), [](const EdgePoint3D& e) {
+    return e.kind == EdgeKind::IntensityChange && e.hasDirection();
+  });
+  EXPECT_LE(repeated, 20) << "steps a neighbouring ring repeats on a noisy surface";
+  EXPECT_EQ(extractRingEdges(paintedFloorSweep(1.0f)).intensity_changes, 0u);
 }
 
 }  // namespace

@@ -17,8 +17,8 @@ struct Candidate {
   float azimuth;        // radians
   float range;
   EdgeKind kind;
-  std::int8_t side;     // discontinuity: +1 when the far side lies at increasing azimuth; creases 0
-  std::int64_t shadow = -1;  // far point of the jump
+  std::int8_t side;     // +1 when the far (discontinuity) or brighter (intensity) side lies at increasing azimuth
+  std::int64_t across = -1;  // the point across the edge: a jump's far point, an intensity step's other side
 };
 
 int findRoot(std::vector<int>& parent, int i) {
@@ -115,6 +115,55 @@ std::vector<Candidate> ringCandidates(const PointCloud& cloud, const std::vector
       if (best) out.push_back({id[k], a[k], r[k], EdgeKind::NormalChange, 0, -1});
     }
   }
+  if (o.intensity_changes && cloud.hasIntensity()) {
+    // The step between k and its next neighbour, signed towards the brighter side, 0 where there is none: between
+    // the medians of the four points on either side, each side spanning a small part of the step.
+    constexpr int kSide = 4;
+    std::vector<float> step(m, 0.0f);
+    std::vector<long> after_k(m, -1);
+    for (std::size_t k = 0; k < m; ++k) {
+      if (!usable(r[k]) || isEdge[k]) continue;
+      std::array<long, 2 * kSide> run;  // k-3 .. k+4, continuous neighbours only
+      run[kSide - 1] = long(k);
+      bool continuous = true;
+      for (int s = kSide - 2; s >= 0 && continuous; --s) {
+        run[s] = neighbour(std::size_t(run[s + 1]), -1);
+        continuous = run[s] >= 0 && !isJump(r[run[s]], r[run[s + 1]]);
+      }
+      for (int s = kSide; s < 2 * kSide && continuous; ++s) {
+        run[s] = neighbour(std::size_t(run[s - 1]), +1);
+        continuous = run[s] >= 0 && !isJump(r[run[s]], r[run[s - 1]]);
+      }
+      if (!continuous) continue;
+      std::array<float, kSide> left, right;
+      for (int s = 0; s < kSide; ++s) {
+        left[s] = cloud.intensity[id[std::size_t(run[s])]];
+        right[s] = cloud.intensity[id[std::size_t(run[kSide + s])]];
+      }
+      std::sort(left.begin(), left.end());
+      std::sort(right.begin(), right.end());
+      const float l = 0.5f * (left[1] + left[2]), rr = 0.5f * (right[1] + right[2]);
+      const float rise = rr - l;
+      if (!(l + rr > 0.0f) || std::abs(rise) < o.intensity_contrast * (l + rr)) continue;
+      const float flat = o.intensity_flatness * std::abs(rise);
+      if (left.back() - left.front() > flat || right.back() - right.front() > flat) continue;
+      step[k] = rise / (l + rr);
+      after_k[k] = run[kSide];
+    }
+    // The step's position is where it is strongest among its neighbours.
+    for (std::size_t k = 0; k < m; ++k) {
+      if (step[k] == 0.0f) continue;
+      bool strongest = true;
+      for (long s = 1; s <= 2 && strongest; ++s)
+        for (int dir : {-1, 1}) {
+          const std::size_t j = std::size_t((long(k) + dir * s + long(m)) % long(m));
+          if (std::abs(step[j]) > std::abs(step[k]) || (std::abs(step[j]) == std::abs(step[k]) && dir < 0)) strongest = false;
+        }
+      if (strongest)
+        out.push_back({id[k], a[k], r[k], EdgeKind::IntensityChange, std::int8_t(step[k] > 0 ? 1 : -1),
+                       std::int64_t(id[std::size_t(after_k[k])])});
+    }
+  }
   std::stable_sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) { return x.azimuth < y.azimuth; });
   return out;
 }
@@ -206,7 +255,10 @@ RingEdges extractRingEdges(const PointCloud& cloud, const RingEdgeOptions& o) {
       const Candidate& c = perRing[r][k];
       const std::size_t g = offset[r] + k;
       EdgePoint3D e;
-      e.point = cloud.points[c.point];
+      // An intensity step lies between its two points.
+      e.point = c.kind == EdgeKind::IntensityChange
+                    ? Eigen::Vector3f(0.5f * (cloud.points[c.point] + cloud.points[std::size_t(c.across)]))
+                    : cloud.points[c.point];
       e.direction = direction[g];
       e.kind = c.kind;
       e.source_index = c.point;
@@ -214,13 +266,14 @@ RingEdges extractRingEdges(const PointCloud& cloud, const RingEdgeOptions& o) {
       e.line_id = size[root] >= 2 ? lineId[root] : -1;
       result.edges.push_back(e);
       if (c.kind == EdgeKind::DepthDiscontinuity) ++result.discontinuities;
+      else if (c.kind == EdgeKind::IntensityChange) ++result.intensity_changes;
       else ++result.creases;
       if (e.hasDirection()) ++result.with_direction;
-      if (o.shadows && c.shadow >= 0) {
+      if (o.shadows && c.kind == EdgeKind::DepthDiscontinuity) {
         EdgePoint3D s;
-        s.point = cloud.points[std::size_t(c.shadow)];
+        s.point = cloud.points[std::size_t(c.across)];
         s.kind = EdgeKind::Shadow;
-        s.source_index = c.shadow;
+        s.source_index = c.across;
         result.shadows.push_back(s);
       }
     }

@@ -1,7 +1,8 @@
 #pragma once
 // Edges of a single spinning-LiDAR sweep, found along each ring: depth discontinuities (the near side of a
-// range jump is an occlusion boundary, which images as an object outline) and sharp bends of the surface.
-// Directions come from the same kind of edge on the neighbouring rings.
+// range jump is an occlusion boundary, which images as an object outline), sharp bends of the surface, and
+// steps of intensity on a continuous surface (paint, print: a sweep's rings are too far apart for the
+// rendered intensity image to show them). Directions come from the same kind of edge on the neighbouring rings.
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +36,13 @@ struct RingEdgeOptions {
   float crease_angle_deg = 35.0f;
   float crease_baseline = 0.2f;
   int crease_max_steps = 40;
+  /// Report intensity steps as IntensityChange edges: between azimuth neighbours on a continuous surface where
+  /// the median intensities of the four points on either side differ by at least `intensity_contrast` of their
+  /// sum (0.2: one is 1.5 times the other, on any intensity scale) and each side's four span at most
+  /// `intensity_flatness` of the step (so a noisy surface, foliage, is no edge). Needs the cloud's intensity.
+  bool intensity_changes = false;
+  float intensity_contrast = 0.2f;
+  float intensity_flatness = 0.5f;
   /// Also return the far ("shadow") side of each jump, in RingEdges::shadows.
   bool shadows = false;
   /// Points nearer than this (m, the sensor body and the car) or farther (<= 0: no limit) are ignored.
@@ -50,11 +58,11 @@ struct RingEdgeOptions {
 };
 
 struct RingEdges {
-  std::vector<EdgePoint3D> edges;    ///< DepthDiscontinuity and NormalChange points (source_index set)
+  std::vector<EdgePoint3D> edges;    ///< DepthDiscontinuity, NormalChange and IntensityChange points (source_index set)
   std::vector<EdgePoint3D> shadows;  ///< far sides of the jumps (kind Shadow), when asked for
   int rings = 0;
   bool rings_estimated = false;
-  std::size_t discontinuities = 0, creases = 0, with_direction = 0;
+  std::size_t discontinuities = 0, creases = 0, intensity_changes = 0, with_direction = 0;
 };
 
 /// Ring-wise edges of one sweep. Uses cloud.ring when present, else estimateRings().
