@@ -146,7 +146,8 @@ int main(int argc, char** argv) {
   if (real)
     for (const bench::RealPair& pair : bench::realPairs(data)) {
       const auto camera = cameraFromJsonText(pair.camera.dump(), pair.id);
-      real_rows.push_back(measure(pair.id, readPointCloud(pair.cloud), readImage(pair.image), *camera, pair.T_camera_lidar));
+      real_rows.push_back(
+          measure(pair.id, readPointCloud(pair.cloud), readImage(pair.image), *camera, pair.T_camera_lidar));
       printRow(real_rows.back());
     }
   std::printf("median lift over chance\n");

@@ -10,7 +10,7 @@ enum class EdgeKind : std::uint8_t {
   DepthDiscontinuity,   ///< near side of a range jump along a ring (occlusion boundary / silhouette)
   NormalChange,         ///< sharp bend of the surface along a ring (crease) with no range jump
   Shadow,               ///< far side of a range jump (the occluded surface; not an image edge in general)
-  IntensityChange,      ///< a reflectivity edge on a continuous surface, from the LiDAR intensity image
+  IntensityChange,      ///< a reflectivity edge on a continuous surface (LiDAR intensity image, or along a ring)
 };
 
 struct EdgePoint3D {

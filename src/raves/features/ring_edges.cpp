@@ -115,7 +115,7 @@ std::vector<Candidate> ringCandidates(const PointCloud& cloud, const std::vector
       if (best) out.push_back({id[k], a[k], r[k], EdgeKind::NormalChange, 0, -1});
     }
   }
-  if (o.intensity_changes && cloud.hasIntensity()) {
+  if (o.intensity_changes && cloud.intensity.size() == cloud.size()) {
     // The step between k and its next neighbour, signed towards the brighter side, 0 where there is none: between
     // the medians of the four points on either side, each side spanning a small part of the step.
     constexpr int kSide = 4;
@@ -157,7 +157,8 @@ std::vector<Candidate> ringCandidates(const PointCloud& cloud, const std::vector
       for (long s = 1; s <= 2 && strongest; ++s)
         for (int dir : {-1, 1}) {
           const std::size_t j = std::size_t((long(k) + dir * s + long(m)) % long(m));
-          if (std::abs(step[j]) > std::abs(step[k]) || (std::abs(step[j]) == std::abs(step[k]) && dir < 0)) strongest = false;
+          const float here = std::abs(step[k]), there = std::abs(step[j]);
+          if (there > here || (there == here && dir < 0)) strongest = false;
         }
       if (strongest)
         out.push_back({id[k], a[k], r[k], EdgeKind::IntensityChange, std::int8_t(step[k] > 0 ? 1 : -1),
