@@ -60,6 +60,15 @@ std::vector<Candidate> ringCandidates(const PointCloud& cloud, const std::vector
     return std::abs(r1 - r2) > std::max(o.min_jump, o.jump_ratio * std::min(r1, r2));
   };
   auto usable = [&](float rr) { return rr >= o.min_range && (o.max_range <= 0.0f || rr <= o.max_range); };
+  // Whether value[k] is the largest within `reach` ring positions either side (ties go to the earlier one).
+  auto strongestWithin = [&](const std::vector<float>& value, std::size_t k, long reach) {
+    for (long s = 1; s <= reach; ++s)
+      for (int dir : {-1, 1}) {
+        const std::size_t j = std::size_t((long(k) + dir * s + long(m)) % long(m));
+        if (value[j] > value[k] || (value[j] == value[k] && dir < 0)) return false;
+      }
+    return true;
+  };
 
   std::vector<char> isEdge(m, 0);
   for (std::size_t k = 0; k < m; ++k) {
@@ -104,22 +113,16 @@ std::vector<Candidate> ringCandidates(const PointCloud& cloud, const std::vector
       reach[k] = std::max<long>(1, std::min<long>(std::abs(long(k) - b), std::abs(f - long(k))) / 2);
     }
     // Non-maximum suppression within half a chord.
-    for (std::size_t k = 0; k < m; ++k) {
-      if (bend[k] <= 0.0f) continue;
-      bool best = true;
-      for (long s = 1; s <= reach[k] && best; ++s)
-        for (int dir : {-1, 1}) {
-          const long j = (long(k) + dir * s + long(m)) % long(m);
-          if (bend[j] > bend[k] || (bend[j] == bend[k] && dir < 0)) best = false;
-        }
-      if (best) out.push_back({id[k], a[k], r[k], EdgeKind::NormalChange, 0, -1});
-    }
+    for (std::size_t k = 0; k < m; ++k)
+      if (bend[k] > 0.0f && strongestWithin(bend, k, reach[k]))
+        out.push_back({id[k], a[k], r[k], EdgeKind::NormalChange, 0, -1});
   }
   if (o.intensity_changes && cloud.intensity.size() == cloud.size()) {
-    // The step between k and its next neighbour, signed towards the brighter side, 0 where there is none: between
-    // the medians of the four points on either side, each side spanning a small part of the step.
+    // The step between k and its next neighbour, as a share of the sides' sum, 0 where there is none: between the
+    // medians of the four points on either side, each side spanning a small part of the step.
     constexpr int kSide = 4;
     std::vector<float> step(m, 0.0f);
+    std::vector<char> brighter_after(m, 0);
     std::vector<long> after_k(m, -1);
     for (std::size_t k = 0; k < m; ++k) {
       if (!usable(r[k]) || isEdge[k]) continue;
@@ -147,23 +150,15 @@ std::vector<Candidate> ringCandidates(const PointCloud& cloud, const std::vector
       if (!(l + rr > 0.0f) || std::abs(rise) < o.intensity_contrast * (l + rr)) continue;
       const float flat = o.intensity_flatness * std::abs(rise);
       if (left.back() - left.front() > flat || right.back() - right.front() > flat) continue;
-      step[k] = rise / (l + rr);
+      step[k] = std::abs(rise) / (l + rr);
+      brighter_after[k] = rise > 0;
       after_k[k] = run[kSide];
     }
     // The step's position is where it is strongest among its neighbours.
-    for (std::size_t k = 0; k < m; ++k) {
-      if (step[k] == 0.0f) continue;
-      bool strongest = true;
-      for (long s = 1; s <= 2 && strongest; ++s)
-        for (int dir : {-1, 1}) {
-          const std::size_t j = std::size_t((long(k) + dir * s + long(m)) % long(m));
-          const float here = std::abs(step[k]), there = std::abs(step[j]);
-          if (there > here || (there == here && dir < 0)) strongest = false;
-        }
-      if (strongest)
-        out.push_back({id[k], a[k], r[k], EdgeKind::IntensityChange, std::int8_t(step[k] > 0 ? 1 : -1),
+    for (std::size_t k = 0; k < m; ++k)
+      if (step[k] > 0.0f && strongestWithin(step, k, 2))
+        out.push_back({id[k], a[k], r[k], EdgeKind::IntensityChange, std::int8_t(brighter_after[k] ? 1 : -1),
                        std::int64_t(id[std::size_t(after_k[k])])});
-    }
   }
   std::stable_sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) { return x.azimuth < y.azimuth; });
   return out;
