@@ -5,18 +5,21 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <memory>
 #include <opencv2/imgproc.hpp>
 
+#include "raves/calib/acceptance.hpp"
 #include "raves/calib/candidate_ranking.hpp"
-#include "raves/calib/centre_sweep.hpp"
 #include "raves/calib/feature_type_spread.hpp"
-#include "raves/calib/intensity_information.hpp"
+#include "raves/calib/final_estimate.hpp"
 #include "raves/calib/matched_evidence.hpp"
 #include "raves/calib/pair_evidence.hpp"
+#include "raves/calib/rig_judges.hpp"
 #include "raves/calib/translation_profile.hpp"
 #include "raves/calib/uncertainty.hpp"
+#include "raves/calib/verification.hpp"
 #include "raves/features/sensor_origin.hpp"
 #include "raves/core/opencv_bridge.hpp"
 
@@ -62,6 +65,37 @@ std::vector<RotationCandidate> interleaved(const std::vector<std::vector<Rotatio
     }
     if (!any_left) return all;
   }
+}
+
+// How the winner (verified.front()) stands apart from the other verified poses. Where guided matching confirmed
+// the winner from both starts (`guided_judge` given) it judges the rivals too: a basin whose edges keep the winner
+// from standing apart is no rival when guided matching from it confirms no pose outside the winner's basin (on 13
+// photo-like simulated local maps it confirmed none of 113 verified poses 5-180 deg off the truth; from 17 within
+// 5 deg it confirmed 11 within 0.3 deg / 6 cm of it, and one 2.4 deg off, which the edges now reject). The best
+// few rival basins are tried; any left untried keeps the winner from standing apart.
+Distinctness winnerDistinctness(const std::vector<VerifiedPose>& verified, const RankingOptions& ranking,
+                                const FinalEstimator* guided_judge, std::map<std::string, double>& statistics) {
+  const VerifiedPose& best = verified.front();
+  std::vector<JudgedPose> others;
+  for (std::size_t i = 1; i < verified.size(); ++i) others.push_back(judged(verified[i]));
+  const Distinctness distinctness = judgeDistinctness(judged(best), others, ranking);
+  constexpr std::size_t kMaxRivalsTried = 4;
+  const std::vector<std::size_t> rivals = edgeRivals(judged(best), others, ranking);  // indices into `others`
+  if (distinctness.distinct || !guided_judge || rivals.size() > kMaxRivalsTried) return distinctness;
+  const Eigen::Matrix3d R_best = best.refined.T_camera_lidar.rotation();
+  int ruled_out = 0;
+  for (const std::size_t i : rivals) {
+    const Eigen::Isometry3d& rival = verified[i + 1].refined.T_camera_lidar;
+    const auto guided = guided_judge->guidedFrom(rival);
+    if (guided && rotationAngleDeg(guided->T_camera_lidar.rotation() * R_best.transpose()) > ranking.distinct_deg)
+      continue;
+    std::erase_if(others, [&](const JudgedPose& p) {
+      return rotationAngleDeg(p.R_camera_lidar * rival.rotation().transpose()) <= ranking.distinct_deg;
+    });
+    ++ruled_out;
+  }
+  statistics["rival_basins_ruled_out_by_matches"] = ruled_out;
+  return judgeDistinctness(judged(best), others, ranking);
 }
 
 // The pipeline on the images as given.
@@ -156,187 +190,47 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   if (candidates.empty() && matched_candidates.empty())
     return notFound("no rotation brings the LiDAR edges into the image");
 
-  // What the verification and the final estimate score and fit: every pair's share.
+  // What the verification and the final estimate fit, and what judges a pose: every pair's share.
   std::vector<PairEdges> fit_edges, all_edges;
-  std::vector<ScoredEdges> search_coarse, search_middle, search_fine, held_out_middle, held_out_fine;
-  for (const auto& e : evidence) {
-    fit_edges.push_back(e->fitEdges());
-    all_edges.push_back(e->allEdges());
-    search_coarse.push_back({&e->search_sample, &e->scorers.coarse});
-    search_middle.push_back({&e->search_sample, &e->scorers.middle});
-    search_fine.push_back({&e->search_sample, &e->scorers.fine});
-    held_out_middle.push_back({&e->held_out_sample, &e->scorers.middle});
-    held_out_fine.push_back({&e->held_out_sample, &e->scorers.fine});
+  std::vector<const ImageU8*> images;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    fit_edges.push_back(evidence[i]->fitEdges());
+    all_edges.push_back(evidence[i]->allEdges());
+    images.push_back(pairs[i].image);
   }
+  const RigJudges judges(evidence, images, camera);
+  const bool informed = judges.informed;
 
-  // 4. Verify: refine the best candidates in 6 DoF on one half of the edges and rank them by the alignment of
-  // the other half. Refinement pulls any pose onto some edges; only a right pose also aligns edges it never saw.
+  // 4. Verify.
   progress("verify", 0.0);
-  // The searches' best six (at least two per pair) per search of a pair, and the matching route's best two per
-  // pair, each verified on all pairs together: the route finds rotations the search ranks low.
-  const std::size_t searches_per_pair = per_search.size() / pairs.size();
-  const std::size_t search_count =
-      std::min<std::size_t>(candidates.size(), std::max<std::size_t>(6, 2 * pairs.size()) * searches_per_pair);
-  std::vector<RotationCandidate> to_verify(candidates.begin(), candidates.begin() + search_count);
-  to_verify.insert(to_verify.end(), matched_candidates.begin(),
-                   matched_candidates.begin() + std::min(matched_candidates.size(), 2 * pairs.size()));
-  // The intensities' mutual information with the grey image, the second judge, where every pair has intensity.
-  std::vector<IntensityInformation> information;
-  for (std::size_t i = 0; i < pairs.size(); ++i) information.emplace_back(evidence[i]->cloud, *pairs[i].image, camera);
-  const bool informed = std::all_of(information.begin(), information.end(),
-                                    [](const IntensityInformation& i) { return i.usable(); });
-  auto informationBits = [&](const Eigen::Isometry3d& T) {
-    double sum = 0.0;
-    for (const IntensityInformation& i : information) sum += i.bits(T).value_or(0.0);
-    return sum / double(information.size());
-  };
-  // The search's candidates it agrees with best join those verified: on simulated local maps of spinning LiDARs
-  // the edges ranked a candidate 1-9 deg from the truth 7th-60th, where its information ranked it first to third.
-  constexpr std::size_t kInformationProposals = 2;
-  if (informed && candidates.size() > search_count) {
-    std::vector<std::pair<double, std::size_t>> by_information;
-    for (std::size_t i = search_count; i < candidates.size(); ++i)
-      by_information.push_back({informationBits(candidates[i].T_camera_lidar), i});
-    const std::size_t proposed = std::min(kInformationProposals, by_information.size());
-    std::partial_sort(by_information.begin(), by_information.begin() + proposed, by_information.end(),
-                      std::greater<>());
-    for (std::size_t k = 0; k < proposed; ++k) to_verify.push_back(candidates[by_information[k].second]);
-  }
-  const std::size_t verify_count = to_verify.size();
-  EdgeRefinementOptions refine;
-  refine.optimiser.distribution_weights = options.distribution_weights;
-  EdgeRefinementOptions fine_only = refine;
-  fine_only.start_level = 0;
-  struct Verified {
-    OptimisationResult refined;
-    const EdgeRefinementOptions* options;
-    double score;
-    double score_per_visible;
-    double information = 0.0;  // bits; 0 where the clouds have no intensity
-    bool from_centre_sweep = false;
-  };
-  // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win; judged
-  // (below) per visible point, which is comparable across scenes and mountings. Ranked on the finest maps: the
-  // middle maps' blur cannot tell decimetres of translation apart (measured: from the exact truth, a candidate
-  // 12 cm away won on them).
-  auto verify = [&](const Eigen::Isometry3d& start, const EdgeRefinementOptions& how) {
-    OptimisationResult r = refineWithEdges(fit_edges, {}, start, how);
-    const double s = combinedScore(held_out_fine, r.T_camera_lidar);
-    const double visible = combinedVisibleFraction(held_out_middle, r.T_camera_lidar);
-    const double bits = informed ? informationBits(r.T_camera_lidar) : 0.0;
-    return Verified{std::move(r), &how, s, visible > 0.02 ? s / visible : 0.0, bits};
-  };
+  const std::vector<RotationCandidate> to_verify =
+      candidatesToVerify(candidates, matched_candidates, pairs.size(), per_search.size() / pairs.size(), judges);
+  const VerificationRefinements refinements = verificationRefinements(options.distribution_weights);
+  const EdgeRefinementOptions& refine = refinements.coarse_to_fine;
+  const EdgeRefinementOptions& fine_only = refinements.fine_only;
   // A distinct pose is another peak of the search: nearer ones are the same basin, less converged.
   const RankingOptions ranking{informed, RotationSearchOptions{}.min_peak_separation_deg};
-  auto judged = [](const Verified& v) {
-    return JudgedPose{v.refined.T_camera_lidar.rotation(), v.score, v.information};
-  };
-  auto rank = [&](std::vector<Verified>& list) {
-    std::vector<JudgedPose> poses;
-    for (const Verified& v : list) poses.push_back(judged(v));
-    std::vector<Verified> ordered;
-    for (const std::size_t i : rankJudgedPoses(poses, ranking)) ordered.push_back(std::move(list[i]));
-    list = std::move(ordered);
-  };
-  // Refinement may carry a candidate the guess allowed out of its trust: such a pose contradicts the guess.
-  auto dropBeyondGuess = [&](std::vector<Verified>& list) {
-    std::erase_if(list, [&](const Verified& v) { return !allowedByGuess(v.refined.T_camera_lidar, search); });
-  };
-  std::vector<Verified> verified;
-  for (std::size_t i = 0; i < verify_count; ++i) {
-    progress("verify", double(i) / verify_count);
-    // Two more starts than the candidate itself (measured on 18 dense cases: 9 right instead of 7).
-    const RotationCandidate located = searchCentreAndRotation(search_coarse, {search_middle, search_fine, search_fine},
-                                                              to_verify[i], 0.5, 0.25, 2);
-    // Refined coarse to fine and at full resolution only, both verified: the coarse levels give the basin but
-    // also their own bias (from the exact truth of simulated scenes they walked 0.9-4.4 deg away on 3 of 8);
-    // with both, 10 of 18 dense cases were right instead of 9, and 8 of 21 real pairs from a guess instead of 5.
-    for (const EdgeRefinementOptions* how : {&refine, &fine_only}) {
-      verified.push_back(verify(located.T_camera_lidar, *how));
-      spdlog::debug("candidate {}{}: search score {:.4f}, held-out score {:.4f}, {:.3f} bits, {} features", i,
-                    how == &fine_only ? " (fine only)" : "", to_verify[i].score, verified.back().score,
-                    verified.back().information, verified.back().refined.active);
-    }
-  }
-  dropBeyondGuess(verified);
+  std::vector<VerifiedPose> verified = verifyCandidates(to_verify, fit_edges, judges, refinements, ranking, search,
+                                                        [&](double done) { progress("verify", done); });
   if (verified.empty())
     return failed(result, "every candidate refined to a pose farther from the initial guess than it is trusted");
-  rank(verified);
-  // The winner's camera centre swept, the rotation re-fitted at each: the best few are verified alike (measured
-  // on 18 dense cases: 11 right instead of 10, 9 accepted instead of 7; a room 2.6 deg / 31 cm off ended 0.03 deg
-  // / 0.2 cm off).
-  for (const RotationCandidate& swept :
-       sweepCentres(search_coarse, search_middle, search_fine, verified.front().refined.T_camera_lidar)) {
-    verified.push_back(verify(swept.T_camera_lidar, fine_only));
-    verified.back().from_centre_sweep = true;
-  }
-  dropBeyondGuess(verified);
-  rank(verified);
   clock.lap("verify");
 
-  Verified& best = verified.front();
-  // The final estimate uses every edge, from the verified pose, refined as that pose was. Where the clouds are
-  // dense enough (accumulations, local maps), guided matching first moves the pose and the refinement runs at full
-  // resolution only: the edges converge from within about 0.3 deg of the truth (measured on simulated dense
-  // scans), the PnP pose is there, and the coarse levels would only add their bias. The matches the pose agrees
-  // with join as intensity point factors (the paper's third feature type): those of guided matching and those of
-  // the matching route.
-  const double agreeing_px = 4e-3 * camera.width();
+  VerifiedPose& best = verified.front();
   std::vector<GuidedPair> guided_pairs;
   for (std::size_t i = 0; i < pairs.size(); ++i) guided_pairs.push_back({&evidence[i]->cloud, pairs[i].image});
-  struct FinalEstimate {
-    Eigen::Isometry3d start;  // where the refinement began: the verified pose, or guided matching's
-    FactorSet points;
-    std::optional<GuidedEvidence> guided;
-    OptimisationResult refined;
-  };
-  // Guided matching can follow wrong matches away from a right pose (on a simulated local map, 10 matches took a
-  // pose 0.25 deg off to 2.4 deg / 28 cm off, where the held-out edges aligned 0.39 times as well): its pose is
-  // taken only where the edges do not flatly contradict it. Poses it brought nearer the truth aligned them 0.94-3
-  // times as well as where it began on 13 local maps, but 0.65 times on a semi-structured dense scan, where the
-  // pose it left (3.6 deg / 57 cm off) aligned better than the truth.
-  // Matched narrower on sparser clouds, it must not lose the intensities' information either: on 19 simulated
-  // 16-beam local maps, the one move that kept the edges (0.56 times) but went wrong (0.31 deg off to 2.9 deg /
-  // 1 m) kept 0.83 of it; the right moves 0.98-1.25, among them one from 5.2 deg / 95 cm off to 0.13 deg (moves
-  // within the bounds but away from the truth, 0.13 to 0.85 deg, kept 0.96-1.09).
-  constexpr double kMinGuidedAlignment = 0.5, kMinGuidedInformation = 0.9;
-  auto guidedFrom = [&](const Eigen::Isometry3d& start) -> std::optional<GuidedEvidence> {
-    if (!options.guided_matching) return std::nullopt;
-    auto guided = guidedEvidence(guided_pairs, camera, start);
-    if (!guided) return guided;
-    const double alignment = combinedScore(held_out_fine, guided->T_camera_lidar);
-    if (alignment < kMinGuidedAlignment * combinedScore(held_out_fine, start)) return std::nullopt;
-    if (guided->narrowed && informed &&
-        informationBits(guided->T_camera_lidar) < kMinGuidedInformation * informationBits(start))
-      return std::nullopt;
-    return guided;
-  };
-  auto finalEstimate = [&](const Eigen::Isometry3d& verified_pose, const EdgeRefinementOptions& how) {
-    FinalEstimate estimate{verified_pose, {}, std::nullopt, {}};
-    const EdgeRefinementOptions* refinement = &how;
-    estimate.guided = guidedFrom(verified_pose);
-    if (estimate.guided) {
-      estimate.start = estimate.guided->T_camera_lidar;
-      estimate.points = estimate.guided->points;
-      refinement = &fine_only;
-    }
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      const FactorSet agreeing = agreeingPointFactors(matched[i].matches, camera, estimate.start, agreeing_px, int(i));
-      estimate.points.points.insert(estimate.points.points.end(), agreeing.points.begin(), agreeing.points.end());
-    }
-    estimate.refined = refineWithEdges(all_edges, estimate.points, estimate.start, *refinement);
-    return estimate;
-  };
+  const FinalEstimator estimator(std::move(guided_pairs), matched, all_edges, judges, camera, refinements,
+                                 options.guided_matching);
   progress("refine", 0.0);
   const Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
-  const FinalEstimate final_estimate = finalEstimate(verified_pose, *best.options);
+  const FinalEstimate final_estimate = estimator.estimate(verified_pose, refinements.of(best));
   const FactorSet& points = final_estimate.points;
   best.refined = final_estimate.refined;
   if (final_estimate.guided) {
     result.feature_counts["guided_point_matches"] = int(final_estimate.guided->points.points.size());
     result.statistics["guided_matching_rounds"] = final_estimate.guided->rounds;
   }
-  result.statistics["verified_fine_only"] = best.options == &fine_only;
+  result.statistics["verified_fine_only"] = best.fine_only;
   result.statistics["verified_from_centre_sweep"] = best.from_centre_sweep;
   // The same estimate from a start half a degree and 3 cm away must reach the same answer, or the alignment has
   // no single optimum to trust. Guided matching is repeated from there; without it (or when it confirms nothing
@@ -345,7 +239,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // ended 3.4-6.8 cm or 0.4-1.3 deg away: the coarse levels' bias.)
   const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
   std::optional<FinalEstimate> repeated;
-  if (final_estimate.guided) repeated = finalEstimate(perturbLeft(verified_pose, nudge), fine_only);
+  if (final_estimate.guided) repeated = estimator.estimate(perturbLeft(verified_pose, nudge), fine_only);
   const bool guided_repeated = repeated && repeated->guided;
   const OptimisationResult check =
       guided_repeated ? repeated->refined
@@ -359,32 +253,8 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   result.T_camera_lidar = best.refined.T_camera_lidar;
   result.statistics["alignment_score"] = best.score;
   result.statistics["alignment_per_visible_point"] = best.score_per_visible;
-  std::vector<JudgedPose> others;
-  for (std::size_t i = 1; i < verified.size(); ++i) others.push_back(judged(verified[i]));
-  Distinctness distinctness = judgeDistinctness(judged(best), others, ranking);
-  // Where guided matching confirmed the winner from both starts it judges the rivals too: a basin whose edges
-  // keep the winner from standing apart is no rival when guided matching from it confirms no pose outside the
-  // winner's basin (on 13 photo-like simulated local maps it confirmed none of 113 verified poses 5-180 deg off
-  // the truth; from 17 within 5 deg it confirmed 11 within 0.3 deg / 6 cm of it, and one 2.4 deg off, which the
-  // edges now reject). The best few rival basins are tried; any left untried keeps the winner from standing apart.
-  constexpr std::size_t kMaxRivalsTried = 4;
-  const std::vector<std::size_t> rivals = edgeRivals(judged(best), others, ranking);  // indices into `others`
-  if (!distinctness.distinct && guided_repeated && rivals.size() <= kMaxRivalsTried) {
-    const Eigen::Matrix3d R_best = best.refined.T_camera_lidar.rotation();
-    int ruled_out = 0;
-    for (const std::size_t i : rivals) {
-      const Eigen::Isometry3d& rival = verified[i + 1].refined.T_camera_lidar;
-      const auto guided = guidedFrom(rival);
-      if (guided && rotationAngleDeg(guided->T_camera_lidar.rotation() * R_best.transpose()) > ranking.distinct_deg)
-        continue;
-      std::erase_if(others, [&](const JudgedPose& p) {
-        return rotationAngleDeg(p.R_camera_lidar * rival.rotation().transpose()) <= ranking.distinct_deg;
-      });
-      ++ruled_out;
-    }
-    result.statistics["rival_basins_ruled_out_by_matches"] = ruled_out;
-    distinctness = judgeDistinctness(judged(best), others, ranking);
-  }
+  const Distinctness distinctness =
+      winnerDistinctness(verified, ranking, guided_repeated ? &estimator : nullptr, result.statistics);
   result.statistics["runner_up_score"] = distinctness.runner_up_edge_score;
   if (distinctness.runner_up_edge_score > 0)
     result.statistics["runner_up_angle_deg"] = distinctness.runner_up_angle_deg;
@@ -392,11 +262,11 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     result.statistics["intensity_information_bits"] = best.information;
     result.statistics["runner_up_information_bits"] = distinctness.runner_up_information;
   }
-  result.statistics["peak_contrast"] = combinedPeakContrast(held_out_fine, best.refined.T_camera_lidar);
+  result.statistics["peak_contrast"] = combinedPeakContrast(judges.held_out_fine, best.refined.T_camera_lidar);
   if (pairs.size() > 1)
     for (std::size_t i = 0; i < pairs.size(); ++i)
       result.statistics["alignment_score_pair" + std::to_string(i + 1)] =
-          combinedScore({held_out_fine[i]}, best.refined.T_camera_lidar);
+          combinedScore({judges.held_out_fine[i]}, best.refined.T_camera_lidar);
   result.statistics["residual_rms_px"] = best.refined.rms_px;
   result.statistics["iterations"] = best.refined.iterations;
   for (const FeatureKind kind : best.refined.kinds) ++result.feature_counts[featureKindName(kind)];
@@ -404,10 +274,10 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // 5. Uncertainty and warnings.
   // The Hessian's deviations are widened to what the alignment itself can tell apart (translation) and to how
   // far the feature types disagree (both).
-  Eigen::Vector3d slides = indistinguishableShifts(held_out_fine, best.refined.T_camera_lidar);
+  Eigen::Vector3d slides = indistinguishableShifts(judges.held_out_fine, best.refined.T_camera_lidar);
   // Point matches pin the centre too: it can move no farther than both kinds of evidence allow. Guided matches are
   // as precise as guided matching's inlier threshold (sub-pixel peaks: 0.67-1.12 px RMS on dense simulated scans).
-  const double matched_px = final_estimate.guided ? final_estimate.guided->inlier_px : agreeing_px;
+  const double matched_px = final_estimate.guided ? final_estimate.guided->inlier_px : estimator.agreeingPx();
   if (!points.points.empty())
     slides = slides.cwiseMin(indistinguishableShifts(points, camera, best.refined.T_camera_lidar, matched_px));
   // Guided matches anchor the translation one edge type alone would leave to slide (on a dense simulated scene,
@@ -415,23 +285,17 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   const std::optional<Vector6d> type_spread =
       featureTypeSpread(all_edges, best.refined.T_camera_lidar, refine, final_estimate.guided ? points : FactorSet{});
   const Vector6d spread = type_spread.value_or(Vector6d::Zero());
-  Vector6d widen = Vector6d::Ones();
-  for (int k = 0; k < 6; ++k) {
-    const double sd = std::sqrt(std::max(best.refined.covariance(k, k), 1e-12));
-    const double floor = k < 3 ? spread[k] : std::max(spread[k], slides[k - 3]);
-    widen[k] = std::max(1.0, floor / sd);
-  }
   for (int k = 0; k < 3; ++k) {
     result.statistics[std::string("translation_slide_") + "xyz"[k] + "_m"] = slides[k];
     result.statistics[std::string("feature_type_spread_r") + "xyz"[k] + "_deg"] = spread[k] * kRadToDeg;
     result.statistics[std::string("feature_type_spread_t") + "xyz"[k] + "_m"] = spread[3 + k];
   }
-  result.covariance = widen.asDiagonal() * best.refined.covariance * widen.asDiagonal();
+  result.covariance = widenedCovariance(best.refined.covariance, spread, slides);
   result.warnings = weakDirectionWarnings(*result.covariance);
   // The guess is judged as the answer is: an answer aligning the held-out edges worse than the guess did is the
   // search's word against the user's, and the user should hear of it.
   if (options.initial) {
-    const double guess_score = combinedScore(held_out_fine, *options.initial);
+    const double guess_score = combinedScore(judges.held_out_fine, *options.initial);
     result.statistics["initial_alignment_score"] = guess_score;
     if (best.score < guess_score)
       result.warnings.push_back(fmt::format("the result aligns the edges worse than the initial guess does ({:.4f} "
@@ -449,58 +313,22 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     diagnostics->weights = best.refined.analysis.weights;
   }
 
-  // 6. Honesty: an alignment that is not clearly better than chance, or than another distinct pose, is a failure.
-  // Over 26 simulated dense cases (seeds 6000-6005 with and without a guess, 7000-7017), right answers beat
-  // the runner-up by 2.15-5.9 times (the ranking's edge margin is 2) and settled within 0.45 deg / 4 cm on
-  // restart; wrong ones mostly scored within 2 times of a distinct pose or moved on restart. Alignment per visible
-  // point was 0.044-0.12 for right answers; near misses (0.3-2 deg, 12-31 cm: a local optimum where rotation and
-  // translation errors cancel) settled at 0.035-0.040 on seeds 7200-7211 and 7300-7305, one of them passing every
-  // other check.
-  constexpr double kMinScore = 0.042, kMaxRestartDeg = 0.5, kMaxRestartM = 0.03;
-  // Where guided matching confirmed the pose again from the nudged start, its matches carry the evidence: the
-  // edges need only not contradict them (right answers so confirmed aligned 0.038-0.16 per visible point on 30
-  // dense simulated scenes), and the answer must repeat within half the success bound (those right answers
-  // repeated within 0-5.1 cm; the one near miss, 16 cm off, 33 cm away).
-  constexpr double kMinScoreGuided = 0.03, kMaxRestartGuidedM = 0.05;
-  const double min_score = guided_repeated ? kMinScoreGuided : kMinScore;
-  const double max_restart_m = guided_repeated ? kMaxRestartGuidedM : kMaxRestartM;
-  constexpr double kMaxSlideM = 0.1;  // success means within 10 cm
-  // Feature types refined alone from right answers on 18 simulated dense scenes ended within 0.33 deg of them;
-  // on the real LCE-Calib sweeps, where the result was 1.3-2.7 deg off, 0.3-1.0 deg away.
-  constexpr double kMaxSpreadDeg = 0.5, kMaxSpreadM = 0.1;
-  if (!allowedByGuess(best.refined.T_camera_lidar, search))
-    return failed(result, "the refinement ended farther from the initial guess than it is trusted");
-  if (best.score_per_visible < min_score)
-    return notFound("no candidate aligns the LiDAR edges with the image edges (best alignment " +
-                              std::to_string(best.score_per_visible) + " per visible edge point)");
-  if (disagreement_deg > kMaxRestartDeg || disagreement_m > max_restart_m)
-    return failed(result, fmt::format("refinement does not settle: a restart 0.5 deg and 3 cm away ends {:.2f} deg "
-                                      "and {:.1f} cm from it",
-                                      disagreement_deg, 100 * disagreement_m));
-  int loosest_axis = 0;
-  if (slides.maxCoeff(&loosest_axis) > kMaxSlideM)
-    return failed(result, fmt::format("the translation is not determined: the camera centre can move {:.0f} cm along "
-                                      "its {} axis with about the same alignment; more scenes (--pair) or a local "
-                                      "map (--local-map) would pin it",
-                                      100 * slides[loosest_axis], "xyz"[loosest_axis]));
-  // Of 35 answers accepted on 88 simulated dense scans, local maps and single sweeps, each had a second type to check
-  // it but one: a 16-beam room map accepted 1.02 deg off (its restart had moved 0.32 deg, the right ones' 0-0.15).
-  if (!type_spread)
-    return failed(result, "no second feature type checks the pose: refined alone, only one type keeps enough of "
-                          "its edges on image edges");
-  const double spread_deg = spread.head<3>().norm() * kRadToDeg, spread_m = spread.tail<3>().norm();
-  if (spread_deg > kMaxSpreadDeg || spread_m > kMaxSpreadM)
-    return failed(result, fmt::format("the feature types disagree: refined on one type alone the pose moves {:.2f} "
-                                      "deg and {:.1f} cm",
-                                      spread_deg, 100 * spread_m));
-  const std::string scores =
+  // 6. Honesty.
+  AnswerEvidence answer;
+  answer.within_guess = allowedByGuess(best.refined.T_camera_lidar, search);
+  answer.score_per_visible = best.score_per_visible;
+  answer.guided_repeated = guided_repeated;
+  answer.restart_deg = disagreement_deg;
+  answer.restart_m = disagreement_m;
+  answer.slides = slides;
+  answer.type_spread = type_spread;
+  answer.distinctness = distinctness;
+  answer.scores =
       informed ? fmt::format("edge scores {:.4f} and {:.4f}, information {:.3f} and {:.3f} bits", best.score,
                              distinctness.runner_up_edge_score, best.information, distinctness.runner_up_information)
                : fmt::format("scores {:.4f} and {:.4f}", best.score, distinctness.runner_up_edge_score);
-  if (distinctness.contradicted)
-    return notFound("the edges prefer a distinct pose to the intensities' (" + scores + "): the scene is ambiguous");
-  if (!distinctness.distinct)
-    return notFound("two distinct poses align about equally well (" + scores + "): the scene is ambiguous");
+  if (const std::optional<Refusal> refused = refusal(answer))
+    return refused->nothing_aligns ? notFound(refused->reason) : failed(result, refused->reason);
   result.ok = true;
   return result;
 }

@@ -1,6 +1,7 @@
 #include "raves/calib/uncertainty.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -13,6 +14,16 @@ std::string describeCameraDirection(const Eigen::Vector3d& d) {
   char buffer[160];
   std::snprintf(buffer, sizeof buffer, "mostly camera %s, direction [%.2f %.2f %.2f]", names[axis], d.x(), d.y(), d.z());
   return buffer;
+}
+
+Matrix6d widenedCovariance(const Matrix6d& covariance, const Vector6d& spread, const Eigen::Vector3d& slides) {
+  Vector6d widen = Vector6d::Ones();
+  for (int k = 0; k < 6; ++k) {
+    const double sd = std::sqrt(std::max(covariance(k, k), 1e-12));
+    const double floor = k < 3 ? spread[k] : std::max(spread[k], slides[k - 3]);
+    widen[k] = std::max(1.0, floor / sd);
+  }
+  return widen.asDiagonal() * covariance * widen.asDiagonal();
 }
 
 std::vector<std::string> weakDirectionWarnings(const Matrix6d& covariance, const UncertaintyThresholds& limits) {

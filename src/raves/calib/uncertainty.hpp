@@ -1,5 +1,6 @@
 #pragma once
-// Plain-words statements about how well each direction of the extrinsic is observed.
+// How well each direction of the extrinsic is observed: the Hessian's covariance widened to what the evidence
+// can tell apart, and plain-words statements of its weak directions.
 #include <string>
 #include <vector>
 
@@ -11,6 +12,11 @@ struct UncertaintyThresholds {
   double rotation_deg = 0.3;    ///< a rotation direction with a larger standard deviation is weakly observed
   double translation_m = 0.05;  ///< likewise for translation
 };
+
+/// The covariance ([rotation rad, translation m]) with each axis's deviation widened to at least `spread` (how far
+/// the feature types, refined alone, move the pose) and, for translation, to `slides` (how far the camera centre
+/// can move with about the same alignment): the Hessian alone measures the noise, not the bias.
+Matrix6d widenedCovariance(const Matrix6d& covariance, const Vector6d& spread, const Eigen::Vector3d& slides);
 
 /// The weakest rotation and translation eigen-directions of the covariance ([rotation rad, translation m],
 /// camera frame), as warnings when they exceed the thresholds.

@@ -1,0 +1,113 @@
+#include "raves/calib/verification.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+
+#include "raves/calib/centre_sweep.hpp"
+
+namespace raves {
+
+VerificationRefinements verificationRefinements(bool distribution_weights) {
+  VerificationRefinements r;
+  r.coarse_to_fine.optimiser.distribution_weights = distribution_weights;
+  r.fine_only = r.coarse_to_fine;
+  r.fine_only.start_level = 0;
+  return r;
+}
+
+VerifiedPose verifyPose(const std::vector<PairEdges>& fit_edges, const RigJudges& judges,
+                        const Eigen::Isometry3d& start, const EdgeRefinementOptions& how, bool fine_only) {
+  OptimisationResult r = refineWithEdges(fit_edges, {}, start, how);
+  // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win; judged
+  // per visible point, which is comparable across scenes and mountings. Ranked on the finest maps: the middle
+  // maps' blur cannot tell decimetres of translation apart (measured: from the exact truth, a candidate 12 cm away
+  // won on them).
+  const double s = combinedScore(judges.held_out_fine, r.T_camera_lidar);
+  const double visible = combinedVisibleFraction(judges.held_out_middle, r.T_camera_lidar);
+  const double bits = judges.informed ? judges.informationBits(r.T_camera_lidar) : 0.0;
+  return VerifiedPose{std::move(r), fine_only, s, visible > 0.02 ? s / visible : 0.0, bits};
+}
+
+JudgedPose judged(const VerifiedPose& v) {
+  return JudgedPose{v.refined.T_camera_lidar.rotation(), v.score, v.information};
+}
+
+void rankVerified(std::vector<VerifiedPose>& list, const RankingOptions& ranking) {
+  std::vector<JudgedPose> poses;
+  for (const VerifiedPose& v : list) poses.push_back(judged(v));
+  std::vector<VerifiedPose> ordered;
+  for (const std::size_t i : rankJudgedPoses(poses, ranking)) ordered.push_back(std::move(list[i]));
+  list = std::move(ordered);
+}
+
+std::vector<RotationCandidate> candidatesToVerify(const std::vector<RotationCandidate>& search_candidates,
+                                                  const std::vector<RotationCandidate>& matched_candidates,
+                                                  std::size_t pair_count, std::size_t searches_per_pair,
+                                                  const RigJudges& judges) {
+  // Each verified on all pairs together: the route finds rotations the search ranks low.
+  const std::size_t search_count = std::min<std::size_t>(
+      search_candidates.size(), std::max<std::size_t>(6, 2 * pair_count) * searches_per_pair);
+  std::vector<RotationCandidate> to_verify(search_candidates.begin(), search_candidates.begin() + search_count);
+  to_verify.insert(to_verify.end(), matched_candidates.begin(),
+                   matched_candidates.begin() + std::min(matched_candidates.size(), 2 * pair_count));
+  // The search's candidates the information agrees with best join those verified: on simulated local maps of
+  // spinning LiDARs the edges ranked a candidate 1-9 deg from the truth 7th-60th, where its information ranked it
+  // first to third.
+  constexpr std::size_t kInformationProposals = 2;
+  if (judges.informed && search_candidates.size() > search_count) {
+    std::vector<std::pair<double, std::size_t>> by_information;
+    for (std::size_t i = search_count; i < search_candidates.size(); ++i)
+      by_information.push_back({judges.informationBits(search_candidates[i].T_camera_lidar), i});
+    const std::size_t proposed = std::min(kInformationProposals, by_information.size());
+    std::partial_sort(by_information.begin(), by_information.begin() + proposed, by_information.end(),
+                      std::greater<>());
+    for (std::size_t k = 0; k < proposed; ++k) to_verify.push_back(search_candidates[by_information[k].second]);
+  }
+  return to_verify;
+}
+
+std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>& to_verify,
+                                           const std::vector<PairEdges>& fit_edges, const RigJudges& judges,
+                                           const VerificationRefinements& refinements, const RankingOptions& ranking,
+                                           const FirstEstimateOptions& search,
+                                           const std::function<void(double)>& progress) {
+  // Refinement may carry a candidate the guess allowed out of its trust: such a pose contradicts the guess.
+  auto dropBeyondGuess = [&](std::vector<VerifiedPose>& list) {
+    std::erase_if(list, [&](const VerifiedPose& v) { return !allowedByGuess(v.refined.T_camera_lidar, search); });
+  };
+  std::vector<VerifiedPose> verified;
+  for (std::size_t i = 0; i < to_verify.size(); ++i) {
+    progress(double(i) / double(to_verify.size()));
+    // Two more starts than the candidate itself (measured on 18 dense cases: 9 right instead of 7).
+    const RotationCandidate located = searchCentreAndRotation(
+        judges.search_coarse, {judges.search_middle, judges.search_fine, judges.search_fine}, to_verify[i], 0.5, 0.25,
+        2);
+    // Refined coarse to fine and at full resolution only, both verified: the coarse levels give the basin but
+    // also their own bias (from the exact truth of simulated scenes they walked 0.9-4.4 deg away on 3 of 8);
+    // with both, 10 of 18 dense cases were right instead of 9, and 8 of 21 real pairs from a guess instead of 5.
+    for (const bool fine_only : {false, true}) {
+      const EdgeRefinementOptions& how = fine_only ? refinements.fine_only : refinements.coarse_to_fine;
+      verified.push_back(verifyPose(fit_edges, judges, located.T_camera_lidar, how, fine_only));
+      spdlog::debug("candidate {}{}: search score {:.4f}, held-out score {:.4f}, {:.3f} bits, {} features", i,
+                    fine_only ? " (fine only)" : "", to_verify[i].score, verified.back().score,
+                    verified.back().information, verified.back().refined.active);
+    }
+  }
+  dropBeyondGuess(verified);
+  if (verified.empty()) return verified;
+  rankVerified(verified, ranking);
+  // The winner's camera centre swept, the rotation re-fitted at each: the best few are verified alike (measured
+  // on 18 dense cases: 11 right instead of 10, 9 accepted instead of 7; a room 2.6 deg / 31 cm off ended 0.03 deg
+  // / 0.2 cm off).
+  for (const RotationCandidate& swept : sweepCentres(judges.search_coarse, judges.search_middle, judges.search_fine,
+                                                     verified.front().refined.T_camera_lidar)) {
+    verified.push_back(verifyPose(fit_edges, judges, swept.T_camera_lidar, refinements.fine_only, true));
+    verified.back().from_centre_sweep = true;
+  }
+  dropBeyondGuess(verified);
+  rankVerified(verified, ranking);
+  return verified;
+}
+
+}  // namespace raves

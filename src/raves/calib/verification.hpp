@@ -1,0 +1,57 @@
+#pragma once
+// Verification of the first estimate's candidates: each is located (its camera centre searched, its rotation
+// re-polished), refined in 6 DoF on one half of the edges, and ranked by how the other half aligns (and by the
+// intensities' information). Refinement pulls any pose onto some edges; only a right pose also aligns edges it
+// never saw. The winner's camera centre is then swept, and the best few centres verified alike.
+#include <functional>
+#include <vector>
+
+#include "raves/calib/candidate_ranking.hpp"
+#include "raves/calib/first_estimate.hpp"
+#include "raves/calib/refine_edges.hpp"
+#include "raves/calib/rig_judges.hpp"
+
+namespace raves {
+
+struct VerifiedPose {
+  OptimisationResult refined;
+  bool fine_only = false;  ///< refined at full resolution only (else coarse to fine)
+  double score = 0.0;      ///< held-out edge alignment over all held-out points
+  double score_per_visible = 0.0;
+  double information = 0.0;  ///< bits; 0 where the clouds have no intensity
+  bool from_centre_sweep = false;
+};
+
+/// The refinements a verification uses: coarse to fine, and at full resolution only.
+struct VerificationRefinements {
+  EdgeRefinementOptions coarse_to_fine, fine_only;
+  const EdgeRefinementOptions& of(const VerifiedPose& v) const { return v.fine_only ? fine_only : coarse_to_fine; }
+};
+VerificationRefinements verificationRefinements(bool distribution_weights);
+
+/// Refines `start` on the fit edges and judges the result.
+VerifiedPose verifyPose(const std::vector<PairEdges>& fit_edges, const RigJudges& judges,
+                        const Eigen::Isometry3d& start, const EdgeRefinementOptions& how, bool fine_only);
+
+JudgedPose judged(const VerifiedPose& v);
+
+/// Ranks `list` best first (candidate_ranking.hpp).
+void rankVerified(std::vector<VerifiedPose>& list, const RankingOptions& ranking);
+
+/// The candidates worth verifying: the searches' best six (at least two per pair) per search of a pair, the
+/// matching route's best two per pair, and the two further search candidates the intensities' information
+/// prefers. `search_candidates` interleaves `searches_per_pair * pair_count` searches.
+std::vector<RotationCandidate> candidatesToVerify(const std::vector<RotationCandidate>& search_candidates,
+                                                  const std::vector<RotationCandidate>& matched_candidates,
+                                                  std::size_t pair_count, std::size_t searches_per_pair,
+                                                  const RigJudges& judges);
+
+/// Every candidate verified, then the winner's centre sweep; poses the guess does not allow are dropped. Ranked
+/// best first; empty when the guess allows none. `progress` gets the fraction done.
+std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>& to_verify,
+                                           const std::vector<PairEdges>& fit_edges, const RigJudges& judges,
+                                           const VerificationRefinements& refinements, const RankingOptions& ranking,
+                                           const FirstEstimateOptions& search,
+                                           const std::function<void(double)>& progress);
+
+}  // namespace raves
