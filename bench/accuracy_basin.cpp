@@ -2,7 +2,7 @@
 // random axis) and shifted by a given distance, where does the edge refinement end? Prints the final rotation
 // and translation errors per start offset, over several seeds.
 // Usage: accuracy_basin [FIRST_SEED] [COUNT] [--lidar livox-avia|vlp16|hdl64|os1-128] [--features depth|intensity|both]
-//        [--start-level L] (0: full resolution only)
+//        [--start-level L] (0: full resolution only) [--fine-radii R1,R2,...] (px at 1000 px width)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
     if (has_value && !std::strcmp(argv[i], "--features")) features = argv[i + 1];
     if (has_value && !std::strcmp(argv[i], "--start-level")) refine.start_level = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--no-polish")) polish = false;
+    if (has_value && !std::strcmp(argv[i], "--fine-radii")) {
+      refine.fine_radii_px.clear();
+      for (char* r = std::strtok(argv[i + 1], ","); r; r = std::strtok(nullptr, ",")) refine.fine_radii_px.push_back(std::atof(r));
+    }
   }
   const double offsets[][2] = {{0, 0}, {0.5, 0.02}, {1, 0.05}, {2, 0.1}, {4, 0.2}, {8, 0.4}};
   std::printf("%-6s %-16s %8s %8s %9s %9s %6s\n", "seed", "scene", "start_deg", "start_cm", "rot_deg", "trans_cm",
