@@ -67,6 +67,50 @@ std::vector<RotationCandidate> interleaved(const std::vector<std::vector<Rotatio
   }
 }
 
+// Failures name the pair when there are several.
+std::string pairPrefix(std::size_t i, std::size_t count) {
+  return count > 1 ? "pair " + std::to_string(i + 1) + ": " : "";
+}
+
+// Every pair's searches, each pair's best first. On a spinning sweep the search runs twice, scoring its ring edges
+// (those that judge an alignment) and every edge: plane intersections mislead on sparse VLP-16 sweeps and help on
+// HDL-64 ones (measured from a guess on 21 real pairs: ring edges alone gave LCE-Calib 8 of 9 instead of 5 and lost
+// KITTI 000000 and 000002; both searches gave 10 of 21 instead of 7).
+std::vector<std::vector<RotationCandidate>> searchEveryPair(const std::vector<std::unique_ptr<PairEvidence>>& evidence,
+                                                            const FirstEstimateOptions& search,
+                                                            const std::function<void(double)>& progress) {
+  std::vector<std::vector<RotationCandidate>> per_search;
+  for (std::size_t i = 0; i < evidence.size(); ++i) {
+    progress(double(i) / double(evidence.size()));
+    const PairEvidence& e = *evidence[i];
+    per_search.push_back(findFirstEstimates(e.edges_by_kind.scoring(), e.vanishing, e.scorers, search));
+    if (e.edges_by_kind.ring.size() > 0)
+      per_search.push_back(findFirstEstimates(e.lidar_edges, e.vanishing, e.scorers, search));
+  }
+  return per_search;
+}
+
+// The matching route on every pair, its candidates kept where the guess allows them or, with no guess, with the
+// camera within 3 m of the LiDAR: PnP on wrong matches can put it metres away (13 and 48 m on a simulated local
+// map), where no rig mounts one and nothing else looks; such a pose would also be what a failure reports.
+std::vector<MatchedEvidence> matchEveryPair(const std::vector<std::unique_ptr<PairEvidence>>& evidence,
+                                            const std::vector<CalibrationPair>& pairs, const CameraModel& camera,
+                                            const Matcher& matcher, const FirstEstimateOptions& search) {
+  constexpr double kMaxMatchedCentreM = 3.0;
+  auto plausible = [&](const RotationCandidate& c) {
+    return search.initial ? allowedByGuess(c.T_camera_lidar, search)
+                          : c.T_camera_lidar.inverse().translation().norm() <= kMaxMatchedCentreM;
+  };
+  std::vector<MatchedEvidence> matched(pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    matched[i] = matchedEvidence(evidence[i]->cloud, *pairs[i].image, camera, matcher);
+    if (!matched[i].skipped_because.empty())
+      spdlog::debug("{}matching route skipped: {}", pairPrefix(i, pairs.size()), matched[i].skipped_because);
+    std::erase_if(matched[i].candidates, [&](const RotationCandidate& c) { return !plausible(c); });
+  }
+  return matched;
+}
+
 // How the winner (verified.front()) stands apart from the other verified poses. Where guided matching confirmed
 // the winner from both starts (`guided_judge` given) it judges the rivals too: a basin whose edges keep the winner
 // from standing apart is no rival when guided matching from it confirms no pose outside the winner's basin (on 13
@@ -107,8 +151,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     if (options.progress) options.progress(stage, fraction);
   };
   if (pairs.empty()) return failed(result, "no (cloud, image) pair to calibrate on");
-  // Failures name the pair when there are several.
-  auto pairLabel = [&](std::size_t i) { return pairs.size() > 1 ? "pair " + std::to_string(i + 1) + ": " : ""; };
+  auto pairLabel = [&](std::size_t i) { return pairPrefix(i, pairs.size()); };
   result.statistics["pair_count"] = double(pairs.size());
 
   // 1. Pre-processing.
@@ -140,42 +183,25 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   }
   clock.lap("features");
 
-  // 3. First estimate: candidate poses from each pair's searches scored by edge alignment.
+  // 3. First estimate: candidate poses from each pair's searches scored by edge alignment, and from the matching
+  // route.
   progress("search", 0.0);
   FirstEstimateOptions search;
   search.initial = options.initial;
   search.initial_radius_deg = options.initial_radius_deg;
-  // On a spinning sweep the search runs twice, scoring its ring edges (those that judge an alignment) and every
-  // edge: plane intersections mislead on sparse VLP-16 sweeps and help on HDL-64 ones (measured from a guess on
-  // 21 real pairs: ring edges alone gave LCE-Calib 8 of 9 instead of 5 and lost KITTI 000000 and 000002; both
-  // searches gave 10 of 21 instead of 7).
-  std::vector<std::vector<RotationCandidate>> per_search;
-  for (std::size_t i = 0; i < evidence.size(); ++i) {
-    progress("search", double(i) / evidence.size());
-    const PairEvidence& e = *evidence[i];
-    per_search.push_back(findFirstEstimates(e.edges_by_kind.scoring(), e.vanishing, e.scorers, search));
-    if (e.edges_by_kind.ring.size() > 0)
-      per_search.push_back(findFirstEstimates(e.lidar_edges, e.vanishing, e.scorers, search));
-  }
-  std::vector<RotationCandidate> candidates = interleaved(per_search);
+  const std::vector<std::vector<RotationCandidate>> per_search =
+      searchEveryPair(evidence, search, [&](double done) { progress("search", done); });
+  const std::vector<RotationCandidate> candidates = interleaved(per_search);
   clock.lap("search");
   progress("match", 0.0);
   std::vector<MatchedEvidence> matched(pairs.size());
   std::vector<std::vector<RotationCandidate>> matched_per_pair;
-  // With no guess, PnP on wrong matches can put the camera metres from the LiDAR (13 and 48 m on a simulated
-  // local map), where no rig mounts one and nothing else looks; such a pose would also be what a failure reports.
-  constexpr double kMaxMatchedCentreM = 3.0;
-  auto plausible = [&](const RotationCandidate& c) {
-    return options.initial ? allowedByGuess(c.T_camera_lidar, search)
-                           : c.T_camera_lidar.inverse().translation().norm() <= kMaxMatchedCentreM;
-  };
-  for (std::size_t i = 0; i < pairs.size() && options.matcher; ++i) {
-    matched[i] = matchedEvidence(evidence[i]->cloud, *pairs[i].image, camera, *options.matcher);
-    if (!matched[i].skipped_because.empty())
-      spdlog::debug("{}matching route skipped: {}", pairLabel(i), matched[i].skipped_because);
-    std::erase_if(matched[i].candidates, [&](const RotationCandidate& c) { return !plausible(c); });
-    result.feature_counts["intensity_point_matches"] += int(matched[i].matches.size());
-    matched_per_pair.push_back(matched[i].candidates);
+  if (options.matcher) {
+    matched = matchEveryPair(evidence, pairs, camera, *options.matcher, search);
+    for (const MatchedEvidence& m : matched) {
+      result.feature_counts["intensity_point_matches"] += int(m.matches.size());
+      matched_per_pair.push_back(m.candidates);
+    }
   }
   const std::vector<RotationCandidate> matched_candidates = interleaved(matched_per_pair);
   result.statistics["matched_candidates"] = double(matched_candidates.size());
