@@ -17,8 +17,9 @@ VerificationRefinements verificationRefinements(bool distribution_weights) {
 }
 
 VerifiedPose verifyPose(const std::vector<PairEdges>& fit_edges, const RigJudges& judges,
-                        const Eigen::Isometry3d& start, const EdgeRefinementOptions& how, bool fine_only) {
-  OptimisationResult r = refineWithEdges(fit_edges, {}, start, how);
+                        const Eigen::Isometry3d& start, const VerificationRefinements& refinements, bool fine_only) {
+  OptimisationResult r =
+      refineWithEdges(fit_edges, {}, start, fine_only ? refinements.fine_only : refinements.coarse_to_fine);
   // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win; judged
   // per visible point, which is comparable across scenes and mountings. Ranked on the finest maps: the middle
   // maps' blur cannot tell decimetres of translation apart (measured: from the exact truth, a candidate 12 cm away
@@ -87,8 +88,7 @@ std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>&
     // also their own bias (from the exact truth of simulated scenes they walked 0.9-4.4 deg away on 3 of 8);
     // with both, 10 of 18 dense cases were right instead of 9, and 8 of 21 real pairs from a guess instead of 5.
     for (const bool fine_only : {false, true}) {
-      const EdgeRefinementOptions& how = fine_only ? refinements.fine_only : refinements.coarse_to_fine;
-      verified.push_back(verifyPose(fit_edges, judges, located.T_camera_lidar, how, fine_only));
+      verified.push_back(verifyPose(fit_edges, judges, located.T_camera_lidar, refinements, fine_only));
       spdlog::debug("candidate {}{}: search score {:.4f}, held-out score {:.4f}, {:.3f} bits, {} features", i,
                     fine_only ? " (fine only)" : "", to_verify[i].score, verified.back().score,
                     verified.back().information, verified.back().refined.active);
@@ -102,7 +102,7 @@ std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>&
   // / 0.2 cm off).
   for (const RotationCandidate& swept : sweepCentres(judges.search_coarse, judges.search_middle, judges.search_fine,
                                                      verified.front().refined.T_camera_lidar)) {
-    verified.push_back(verifyPose(fit_edges, judges, swept.T_camera_lidar, refinements.fine_only, true));
+    verified.push_back(verifyPose(fit_edges, judges, swept.T_camera_lidar, refinements, true));
     verified.back().from_centre_sweep = true;
   }
   dropBeyondGuess(verified);

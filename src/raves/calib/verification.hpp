@@ -29,9 +29,9 @@ struct VerificationRefinements {
 };
 VerificationRefinements verificationRefinements(bool distribution_weights);
 
-/// Refines `start` on the fit edges and judges the result.
+/// Refines `start` on the fit edges, coarse to fine or at full resolution only, and judges the result.
 VerifiedPose verifyPose(const std::vector<PairEdges>& fit_edges, const RigJudges& judges,
-                        const Eigen::Isometry3d& start, const EdgeRefinementOptions& how, bool fine_only);
+                        const Eigen::Isometry3d& start, const VerificationRefinements& refinements, bool fine_only);
 
 JudgedPose judged(const VerifiedPose& v);
 
