@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <opencv2/imgproc.hpp>
 
@@ -151,7 +151,6 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     if (options.progress) options.progress(stage, fraction);
   };
   if (pairs.empty()) return failed(result, "no (cloud, image) pair to calibrate on");
-  auto pairLabel = [&](std::size_t i) { return pairPrefix(i, pairs.size()); };
   result.statistics["pair_count"] = double(pairs.size());
 
   // 1. Pre-processing.
@@ -160,7 +159,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     clouds.push_back(rangeFiltered(*pairs[i].cloud, options.min_range_m, options.max_range_m));
     if (clouds.back().size() < 500)
-      return failed(result, pairLabel(i) + "too few valid points in the cloud (" +
+      return failed(result, pairPrefix(i, pairs.size()) + "too few valid points in the cloud (" +
                                 std::to_string(clouds.back().size()) + ")");
   }
   clock.lap("preprocess");
@@ -176,10 +175,10 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     result.feature_counts["lidar_intensity_edge_points"] += int(e.edges_by_kind.intensity.size());
     result.feature_counts["image_edge_pixels"] += int(e.pyramid.finest().edges.pixels.size());
     if (e.lidar_edges.size() < 50)
-      return failed(result, pairLabel(i) + "the cloud has almost no depth edges (" +
+      return failed(result, pairPrefix(i, pairs.size()) + "the cloud has almost no depth edges (" +
                                 std::to_string(e.lidar_edges.size()) + "): the scene gives nothing to align");
     if (e.pyramid.finest().edges.pixels.size() < 200)
-      return failed(result, pairLabel(i) + "the image has almost no edges");
+      return failed(result, pairPrefix(i, pairs.size()) + "the image has almost no edges");
   }
   clock.lap("features");
 
@@ -225,7 +224,6 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     images.push_back(pairs[i].image);
   }
   const RigJudges judges(evidence, images, camera);
-  const bool informed = judges.informed;
 
   // 4. Verify.
   progress("verify", 0.0);
@@ -235,7 +233,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   const EdgeRefinementOptions& refine = refinements.coarse_to_fine;
   const EdgeRefinementOptions& fine_only = refinements.fine_only;
   // A distinct pose is another peak of the search: nearer ones are the same basin, less converged.
-  const RankingOptions ranking{informed, RotationSearchOptions{}.min_peak_separation_deg};
+  const RankingOptions ranking{judges.informed, RotationSearchOptions{}.min_peak_separation_deg};
   std::vector<VerifiedPose> verified = verifyCandidates(to_verify, fit_edges, judges, refinements, ranking, search,
                                                         [&](double done) { progress("verify", done); });
   if (verified.empty())
@@ -249,7 +247,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
                                  options.guided_matching);
   progress("refine", 0.0);
   const Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
-  const FinalEstimate final_estimate = estimator.estimate(verified_pose, refinements.of(best));
+  const FinalEstimate final_estimate = estimator.estimate(verified_pose, refinements.of(best.fine_only));
   const FactorSet& points = final_estimate.points;
   best.refined = final_estimate.refined;
   if (final_estimate.guided) {
@@ -284,7 +282,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   result.statistics["runner_up_score"] = distinctness.runner_up_edge_score;
   if (distinctness.runner_up_edge_score > 0)
     result.statistics["runner_up_angle_deg"] = distinctness.runner_up_angle_deg;
-  if (informed) {
+  if (judges.informed) {
     result.statistics["intensity_information_bits"] = best.information;
     result.statistics["runner_up_information_bits"] = distinctness.runner_up_information;
   }
@@ -350,7 +348,7 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   answer.type_spread = type_spread;
   answer.distinctness = distinctness;
   answer.scores =
-      informed ? fmt::format("edge scores {:.4f} and {:.4f}, information {:.3f} and {:.3f} bits", best.score,
+      judges.informed ? fmt::format("edge scores {:.4f} and {:.4f}, information {:.3f} and {:.3f} bits", best.score,
                              distinctness.runner_up_edge_score, best.information, distinctness.runner_up_information)
                : fmt::format("scores {:.4f} and {:.4f}", best.score, distinctness.runner_up_edge_score);
   if (const std::optional<Refusal> refused = refusal(answer))

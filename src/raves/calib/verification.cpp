@@ -18,8 +18,7 @@ VerificationRefinements verificationRefinements(bool distribution_weights) {
 
 VerifiedPose verifyPose(const std::vector<PairEdges>& fit_edges, const RigJudges& judges,
                         const Eigen::Isometry3d& start, const VerificationRefinements& refinements, bool fine_only) {
-  OptimisationResult r =
-      refineWithEdges(fit_edges, {}, start, fine_only ? refinements.fine_only : refinements.coarse_to_fine);
+  OptimisationResult r = refineWithEdges(fit_edges, {}, start, refinements.of(fine_only));
   // Ranked by alignment over all held-out points, so that a pose showing a few lucky points does not win; judged
   // per visible point, which is comparable across scenes and mountings. Ranked on the finest maps: the middle
   // maps' blur cannot tell decimetres of translation apart (measured: from the exact truth, a candidate 12 cm away

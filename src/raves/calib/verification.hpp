@@ -25,7 +25,9 @@ struct VerifiedPose {
 /// The refinements a verification uses: coarse to fine, and at full resolution only.
 struct VerificationRefinements {
   EdgeRefinementOptions coarse_to_fine, fine_only;
-  const EdgeRefinementOptions& of(const VerifiedPose& v) const { return v.fine_only ? fine_only : coarse_to_fine; }
+  const EdgeRefinementOptions& of(bool at_full_resolution_only) const {
+    return at_full_resolution_only ? fine_only : coarse_to_fine;
+  }
 };
 VerificationRefinements verificationRefinements(bool distribution_weights);
 
