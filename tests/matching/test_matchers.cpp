@@ -101,6 +101,50 @@ TEST(FeatureMatcher, NamesSayDetectorAndPreprocessing) {
   EXPECT_EQ(FeatureMatcher(o).name(), "orb-contrast");
 }
 
+TEST(FeatureMatcher, APreparedCameraMatchesEachRenderingAsItsPairWould) {
+  const ImageU8 camera = textureImage(320, 240, 8);
+  const std::vector<Eigen::Vector2i> shifts{{-17, 9}, {11, 5}, {0, -13}};
+  for (const FeatureDetector detector : {FeatureDetector::Akaze, FeatureDetector::Sift}) {
+    FeatureMatcherOptions options;
+    options.detector = detector;
+    const FeatureMatcher matcher(options);
+    const auto prepared = matcher.prepare(camera);
+    for (const Eigen::Vector2i& shift : shifts) {
+      const ImageU8 lidar = shifted(camera, shift.x(), shift.y());
+      const auto once = prepared->match(lidar);
+      const auto pair = matcher.match(lidar, camera);
+      ASSERT_EQ(once.size(), pair.size()) << matcher.name();
+      for (std::size_t i = 0; i < once.size(); ++i) {
+        EXPECT_EQ(once[i].lidar_pixel, pair[i].lidar_pixel);
+        EXPECT_EQ(once[i].camera_pixel, pair[i].camera_pixel);
+      }
+      // The camera features stay the camera's: each rendering's matches undo its own shift.
+      ASSERT_GE(once.size(), 20u) << matcher.name();
+      EXPECT_GE(consistentWithShift(once, -shift.x(), -shift.y(), 2.0f), int(0.7 * once.size())) << matcher.name();
+    }
+  }
+}
+
+TEST(Matcher, TheDefaultPreparationKeepsItsOwnCopyOfTheCamera) {
+  // Reports the camera image it was given through the match's camera pixel.
+  struct EchoMatcher final : Matcher {
+    std::string name() const override { return "echo"; }
+    std::vector<ImageMatch> match(const ImageU8& lidar, const ImageU8& camera) const override {
+      return {{{float(lidar.width), 0.0f}, {float(camera.width), float(camera.at(0, 0))}, 1.0f}};
+    }
+  };
+  const EchoMatcher matcher;
+  std::unique_ptr<const PreparedCamera> prepared;
+  {
+    const ImageU8 camera(64, 32, 1, 77);
+    prepared = matcher.prepare(camera);
+  }
+  const auto matches = prepared->match(ImageU8(16, 8, 1, 5));
+  ASSERT_EQ(matches.size(), 1u);
+  EXPECT_EQ(matches[0].lidar_pixel, Eigen::Vector2f(16, 0));
+  EXPECT_EQ(matches[0].camera_pixel, Eigen::Vector2f(64, 77));
+}
+
 TEST(XFeatMatcher, AMissingModelIsAnInputError) {
   EXPECT_THROW(XFeatMatcher("/nonexistent/xfeat.onnx"), InputError);
 }
@@ -116,4 +160,13 @@ TEST(XFeatMatcher, FindsAShiftedCopy) {
   EXPECT_GE(consistentWithShift(matches, 24, 16, 2.0f), int(0.6 * matches.size()));
   EXPECT_TRUE(matcher.match(ImageU8(640, 480, 1, 0), a).empty());
   EXPECT_TRUE(matcher.match(a, ImageU8()).empty());
+  // The camera's keypoints, found once, match each rendering as the pair would.
+  const ImageU8 other = shifted(a, -12, 8);
+  const auto prepared = matcher.prepare(a);
+  for (const ImageU8* lidar : {&a, &other}) {
+    const auto once = prepared->match(*lidar);
+    const auto pair = matcher.match(*lidar, a);
+    ASSERT_EQ(once.size(), pair.size());
+    for (std::size_t i = 0; i < once.size(); ++i) EXPECT_EQ(once[i].camera_pixel, pair[i].camera_pixel);
+  }
 }

@@ -116,22 +116,53 @@ std::string FeatureMatcher::name() const {
   return std::string(featureDetectorName(options_.detector)) + "-" + featurePreprocessName(options_.preprocess);
 }
 
+namespace {
+
+/// The camera image's features, matched against each LiDAR rendering's.
+class PreparedFeatures final : public PreparedCamera {
+ public:
+  PreparedFeatures(const FeatureMatcherOptions& options, Features camera)
+      : options_(options), camera_(std::move(camera)) {}
+
+  std::vector<ImageMatch> match(const ImageU8& lidar) const override {
+    requireGrey(lidar, "LiDAR");
+    if (lidar.empty() || camera_.descriptors.empty()) return {};
+    const cv::Mat lidar_mat = asMat(lidar);
+    const Features features = detect(lidar_mat, lidar_mat > 0, options_);
+    if (features.descriptors.empty()) return {};
+    const int norm = features.descriptors.type() == CV_8U ? cv::NORM_HAMMING : cv::NORM_L2;
+    std::vector<ImageMatch> matches;
+    for (const auto& pair :
+         detail::mutualRatioMatches(features.descriptors, camera_.descriptors, norm, options_.max_ratio)) {
+      const cv::Point2f& p = features.keypoints[pair.a].pt;
+      const cv::Point2f& q = camera_.keypoints[pair.b].pt;
+      matches.push_back({{p.x, p.y}, {q.x, q.y}, 1.0f - pair.ratio});
+    }
+    return matches;
+  }
+
+ private:
+  FeatureMatcherOptions options_;
+  Features camera_;
+};
+
+}  // namespace
+
+std::unique_ptr<const PreparedCamera> FeatureMatcher::prepare(const ImageU8& camera) const {
+  requireGrey(camera, "camera");
+  Features features;
+  if (!camera.empty()) {
+    const cv::Mat camera_mat = asMat(camera);
+    features = detect(camera_mat, cv::Mat(camera_mat.size(), CV_8U, cv::Scalar(255)), options_);
+  }
+  return std::make_unique<PreparedFeatures>(options_, std::move(features));
+}
+
 std::vector<ImageMatch> FeatureMatcher::match(const ImageU8& lidar, const ImageU8& camera) const {
   requireGrey(lidar, "LiDAR");
   requireGrey(camera, "camera");
   if (lidar.empty() || camera.empty()) return {};
-  const cv::Mat lidar_mat = asMat(lidar), camera_mat = asMat(camera);
-  const Features a = detect(lidar_mat, lidar_mat > 0, options_);
-  const Features b = detect(camera_mat, cv::Mat(camera_mat.size(), CV_8U, cv::Scalar(255)), options_);
-  if (a.descriptors.empty() || b.descriptors.empty()) return {};
-  const int norm = a.descriptors.type() == CV_8U ? cv::NORM_HAMMING : cv::NORM_L2;
-  std::vector<ImageMatch> matches;
-  for (const auto& pair : detail::mutualRatioMatches(a.descriptors, b.descriptors, norm, options_.max_ratio)) {
-    const cv::Point2f& p = a.keypoints[pair.a].pt;
-    const cv::Point2f& q = b.keypoints[pair.b].pt;
-    matches.push_back({{p.x, p.y}, {q.x, q.y}, 1.0f - pair.ratio});
-  }
-  return matches;
+  return prepare(camera)->match(lidar);
 }
 
 }  // namespace raves

@@ -37,6 +37,8 @@ class FeatureMatcher final : public Matcher {
   explicit FeatureMatcher(FeatureMatcherOptions options = {}) : options_(options) {}
   std::string name() const override;
   std::vector<ImageMatch> match(const ImageU8& lidar, const ImageU8& camera) const override;
+  /// Finds the camera image's features once.
+  std::unique_ptr<const PreparedCamera> prepare(const ImageU8& camera) const override;
   const FeatureMatcherOptions& options() const { return options_; }
 
  private:

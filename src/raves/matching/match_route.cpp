@@ -117,9 +117,10 @@ MatchRouteResult runMatchRoute(const PointCloud& cloud, const ImageU8& image, co
   render.min_depth = options.min_range_m;
 
   std::vector<std::vector<int>> groups(views.size());
+  const auto prepared = matcher.prepare(grey);
   for (std::size_t v = 0; v < views.size(); ++v) {
     const LidarImage rendered = renderLidarImage(cloud, *views[v].camera, views[v].T_camera_lidar, render);
-    const auto matches = matcher.match(lidarGrey(rendered), grey);
+    const auto matches = prepared->match(lidarGrey(rendered));
     result.matches_per_view.push_back(int(matches.size()));
     for (const ImageMatch& m : matches) {
       const auto point = pointNear(rendered, m.lidar_pixel, options.fill_holes_radius + 1);

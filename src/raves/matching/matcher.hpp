@@ -18,6 +18,15 @@ struct ImageMatch {
   float score = 0.0f;
 };
 
+/// A camera image as a matcher has described it, to be matched against several LiDAR renderings (the matching
+/// route renders a spinning LiDAR's cloud through six views) without describing the photo again for each.
+class PreparedCamera {
+ public:
+  virtual ~PreparedCamera() = default;
+  /// The same matches as Matcher::match(lidar, camera) with the prepared camera image.
+  virtual std::vector<ImageMatch> match(const ImageU8& lidar) const = 0;
+};
+
 class Matcher {
  public:
   virtual ~Matcher() = default;
@@ -26,6 +35,9 @@ class Matcher {
   /// Matches between two 8-bit grey images. In `lidar`, value 0 means "no return" and carries no features.
   /// Empty or featureless images give no matches; images of another channel count throw std::invalid_argument.
   virtual std::vector<ImageMatch> match(const ImageU8& lidar, const ImageU8& camera) const = 0;
+  /// `camera` made ready for matching. By default a copy of it, matched pair by pair; matchers that describe each
+  /// image on its own describe it once here. The matcher must outlive what it returns.
+  virtual std::unique_ptr<const PreparedCamera> prepare(const ImageU8& camera) const;
 };
 
 /// The matcher that needs no learned weights, chosen by measurement (see FeatureMatcherOptions).

@@ -138,22 +138,55 @@ Keypoints detectXFeat(cv::dnn::Net& net, const ImageU8& image, const cv::Mat& va
 
 }  // namespace
 
-std::vector<ImageMatch> XFeatMatcher::match(const ImageU8& lidar, const ImageU8& camera) const {
-  for (const ImageU8* image : {&lidar, &camera})
-    if (!image->empty() && image->channels != 1) throw std::invalid_argument("XFeatMatcher: images must be grey");
-  if (lidar.empty() || camera.empty()) return {};
-  cv::Mat valid;
-  const int k = 2 * options_.hole_margin_px + 1;
-  cv::erode(asMat(lidar) > 0, valid, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
-  const Keypoints a = detectXFeat(network_->net, lidar, valid, options_);
-  const Keypoints b = detectXFeat(network_->net, camera, cv::Mat(), options_);
-  std::vector<ImageMatch> matches;
-  for (const auto& pair : detail::mutualRatioMatches(a.descriptors, b.descriptors, cv::NORM_L2, options_.max_ratio)) {
-    const cv::Point2f& p = a.positions[pair.a];
-    const cv::Point2f& q = b.positions[pair.b];
-    matches.push_back({{p.x, p.y}, {q.x, q.y}, 1.0f - pair.ratio});
+namespace {
+
+void requireGrey(const ImageU8& image) {
+  if (!image.empty() && image.channels != 1) throw std::invalid_argument("XFeatMatcher: images must be grey");
+}
+
+/// The camera image's keypoints, matched against each LiDAR rendering's.
+class PreparedKeypoints final : public PreparedCamera {
+ public:
+  PreparedKeypoints(cv::dnn::Net& net, const XFeatOptions& options, Keypoints camera)
+      : net_(net), options_(options), camera_(std::move(camera)) {}
+
+  std::vector<ImageMatch> match(const ImageU8& lidar) const override {
+    requireGrey(lidar);
+    if (lidar.empty() || camera_.descriptors.empty()) return {};
+    cv::Mat valid;
+    const int k = 2 * options_.hole_margin_px + 1;
+    cv::erode(asMat(lidar) > 0, valid, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+    const Keypoints keypoints = detectXFeat(net_, lidar, valid, options_);
+    std::vector<ImageMatch> matches;
+    for (const auto& pair :
+         detail::mutualRatioMatches(keypoints.descriptors, camera_.descriptors, cv::NORM_L2, options_.max_ratio)) {
+      const cv::Point2f& p = keypoints.positions[pair.a];
+      const cv::Point2f& q = camera_.positions[pair.b];
+      matches.push_back({{p.x, p.y}, {q.x, q.y}, 1.0f - pair.ratio});
+    }
+    return matches;
   }
-  return matches;
+
+ private:
+  cv::dnn::Net& net_;
+  XFeatOptions options_;
+  Keypoints camera_;
+};
+
+}  // namespace
+
+std::unique_ptr<const PreparedCamera> XFeatMatcher::prepare(const ImageU8& camera) const {
+  requireGrey(camera);
+  Keypoints keypoints;
+  if (!camera.empty()) keypoints = detectXFeat(network_->net, camera, cv::Mat(), options_);
+  return std::make_unique<PreparedKeypoints>(network_->net, options_, std::move(keypoints));
+}
+
+std::vector<ImageMatch> XFeatMatcher::match(const ImageU8& lidar, const ImageU8& camera) const {
+  requireGrey(lidar);
+  requireGrey(camera);
+  if (lidar.empty() || camera.empty()) return {};
+  return prepare(camera)->match(lidar);
 }
 
 }  // namespace raves

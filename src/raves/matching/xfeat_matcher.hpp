@@ -24,6 +24,8 @@ class XFeatMatcher final : public Matcher {
   std::string name() const override { return "xfeat"; }
   /// Not safe to call from several threads at once on one matcher (the network keeps its buffers).
   std::vector<ImageMatch> match(const ImageU8& lidar, const ImageU8& camera) const override;
+  /// Runs the network on the camera image once; the same thread rule holds for what it returns.
+  std::unique_ptr<const PreparedCamera> prepare(const ImageU8& camera) const override;
 
  private:
   struct Network;
