@@ -136,10 +136,6 @@ Keypoints detectXFeat(cv::dnn::Net& net, const ImageU8& image, const cv::Mat& va
   return keypoints;
 }
 
-}  // namespace
-
-namespace {
-
 void requireGrey(const ImageU8& image) {
   if (!image.empty() && image.channels != 1) throw std::invalid_argument("XFeatMatcher: images must be grey");
 }
