@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include "raves/core/transform.hpp"
 #include "raves/matching/feature_matcher.hpp"
 #include "raves/matching/match_route.hpp"
@@ -21,7 +23,53 @@ PointCloud wall() {
   return cloud;
 }
 
+/// The default matcher behind a seam that does not allow overlapping calls, noting whether two ever overlapped.
+class OneAtATime final : public Matcher {
+ public:
+  std::string name() const override { return "one-at-a-time"; }
+  std::vector<ImageMatch> match(const ImageU8& lidar, const ImageU8& camera) const override {
+    if (++running_ > 1) overlapped_ = true;
+    auto matches = inner_.match(lidar, camera);
+    --running_;
+    return matches;
+  }
+  bool overlapped() const { return overlapped_; }
+
+ private:
+  FeatureMatcher inner_;
+  mutable std::atomic<int> running_{0};
+  mutable std::atomic<bool> overlapped_{false};
+};
+
 }  // namespace
+
+TEST(MatchRoute, ViewsMatchedSideBySideGiveWhatTheyGiveOneAtATime) {
+  sim::SimulationOptions o;
+  o.scene = sim::SceneKind::Outdoor;
+  o.lidar = sim::LidarKind::Os1_128;  // all around: the route renders several views
+  o.seed = 502;
+  o.image_width = 640;
+  const sim::SimulatedCase c = sim::simulate(o);
+  const FeatureMatcher side_by_side;
+  const OneAtATime one_at_a_time;
+  ASSERT_TRUE(side_by_side.concurrent());
+  ASSERT_FALSE(one_at_a_time.concurrent());
+  const MatchRouteResult a = runMatchRoute(c.clouds[c.image_frame], c.image, *c.camera, side_by_side);
+  const MatchRouteResult b = runMatchRoute(c.clouds[c.image_frame], c.image, *c.camera, one_at_a_time);
+  EXPECT_FALSE(one_at_a_time.overlapped());
+  ASSERT_GT(a.matches_per_view.size(), 1u);
+  EXPECT_EQ(a.matches_per_view, b.matches_per_view);
+  ASSERT_FALSE(a.matches.empty());
+  ASSERT_EQ(a.matches.size(), b.matches.size());
+  for (std::size_t i = 0; i < a.matches.size(); ++i) {
+    EXPECT_EQ(a.matches[i].point_index, b.matches[i].point_index);
+    EXPECT_EQ(a.matches[i].view, b.matches[i].view);
+    EXPECT_EQ(a.matches[i].q_image, b.matches[i].q_image);
+  }
+  ASSERT_EQ(a.candidates.size(), b.candidates.size());
+  for (std::size_t i = 0; i < a.candidates.size(); ++i)
+    EXPECT_TRUE(a.candidates[i].T_camera_lidar.isApprox(b.candidates[i].T_camera_lidar, 0.0));
+}
 
 TEST(MatchRoute, EmptyInputsGiveNoCandidates) {
   const PinholeCamera camera(320, 240, 250, 250, 160, 120);

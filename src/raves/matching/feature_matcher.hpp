@@ -39,6 +39,8 @@ class FeatureMatcher final : public Matcher {
   std::vector<ImageMatch> match(const ImageU8& lidar, const ImageU8& camera) const override;
   /// Finds the camera image's features once.
   std::unique_ptr<const PreparedCamera> prepare(const ImageU8& camera) const override;
+  /// Each call makes its own detector, so calls may overlap.
+  bool concurrent() const override { return true; }
   const FeatureMatcherOptions& options() const { return options_; }
 
  private:

@@ -5,6 +5,7 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <tbb/parallel_for.h>
 
 #include "raves/core/opencv_bridge.hpp"
 #include "raves/core/transform.hpp"
@@ -36,6 +37,29 @@ std::optional<std::uint32_t> pointNear(const LidarImage& rendered, const Eigen::
       if (!points.empty() && d < best) best = d, found = points.front();
     }
   return found;
+}
+
+/// One view's matches: how many the matcher found, and those lifted to a LiDAR point and a camera bearing.
+struct ViewMatches {
+  int found = 0;
+  std::vector<LiftedMatch> lifted;
+};
+
+ViewMatches liftedMatches(const PointCloud& cloud, const VirtualCamera& view, int index, const PreparedCamera& prepared,
+                          const CameraModel& working, const CameraModel& camera, const LidarImageOptions& render) {
+  const LidarImage rendered = renderLidarImage(cloud, *view.camera, view.T_camera_lidar, render);
+  const auto matches = prepared.match(lidarGrey(rendered));
+  ViewMatches out;
+  out.found = int(matches.size());
+  for (const ImageMatch& m : matches) {
+    const auto point = pointNear(rendered, m.lidar_pixel, render.fill_holes_radius + 1);
+    const auto bearing = working.unproject(m.camera_pixel.cast<double>());
+    if (!point || !bearing) continue;
+    const auto q = camera.project(*bearing);
+    if (!q) continue;
+    out.lifted.push_back({cloud.points[*point].cast<double>(), *q, *bearing, *point, index, m.score});
+  }
+  return out;
 }
 
 std::vector<BearingCorrespondence> bearingsOf(const std::vector<LiftedMatch>& matches, const std::vector<int>& subset) {
@@ -116,20 +140,22 @@ MatchRouteResult runMatchRoute(const PointCloud& cloud, const ImageU8& image, co
   render.fill_holes_radius = options.fill_holes_radius;
   render.min_depth = options.min_range_m;
 
-  std::vector<std::vector<int>> groups(views.size());
   const auto prepared = matcher.prepare(grey);
+  std::vector<ViewMatches> per_view(views.size());
+  const auto matchView = [&](std::size_t v) {
+    per_view[v] = liftedMatches(cloud, views[v], int(v), *prepared, *working, camera, render);
+  };
+  if (matcher.concurrent())
+    tbb::parallel_for(std::size_t(0), views.size(), matchView);
+  else
+    for (std::size_t v = 0; v < views.size(); ++v) matchView(v);
+
+  std::vector<std::vector<int>> groups(views.size());
   for (std::size_t v = 0; v < views.size(); ++v) {
-    const LidarImage rendered = renderLidarImage(cloud, *views[v].camera, views[v].T_camera_lidar, render);
-    const auto matches = prepared->match(lidarGrey(rendered));
-    result.matches_per_view.push_back(int(matches.size()));
-    for (const ImageMatch& m : matches) {
-      const auto point = pointNear(rendered, m.lidar_pixel, options.fill_holes_radius + 1);
-      const auto bearing = working->unproject(m.camera_pixel.cast<double>());
-      if (!point || !bearing) continue;
-      const auto q = camera.project(*bearing);
-      if (!q) continue;
+    result.matches_per_view.push_back(per_view[v].found);
+    for (LiftedMatch& m : per_view[v].lifted) {
       groups[v].push_back(int(result.matches.size()));
-      result.matches.push_back({cloud.points[*point].cast<double>(), *q, *bearing, *point, int(v), m.score});
+      result.matches.push_back(std::move(m));
     }
   }
 

@@ -38,6 +38,9 @@ class Matcher {
   /// `camera` made ready for matching. By default a copy of it, matched pair by pair; matchers that describe each
   /// image on its own describe it once here. The matcher must outlive what it returns.
   virtual std::unique_ptr<const PreparedCamera> prepare(const ImageU8& camera) const;
+  /// Whether match() and what prepare() returns may run on several threads at once (then the matching route
+  /// matches its views side by side). By default not: a network may keep its buffers between calls.
+  virtual bool concurrent() const { return false; }
 };
 
 /// The matcher that needs no learned weights, chosen by measurement (see FeatureMatcherOptions).
