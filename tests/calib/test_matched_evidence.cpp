@@ -15,7 +15,43 @@ void addCell(PointCloud& cloud, double azimuth_deg, double elevation_deg, int co
   }
 }
 
+/// Finds nothing, and notes the width of every camera image it was given.
+class WidthRecorder final : public Matcher {
+ public:
+  std::string name() const override { return "width-recorder"; }
+  std::vector<ImageMatch> match(const ImageU8&, const ImageU8& camera) const override {
+    widths.push_back(camera.width);
+    return {};
+  }
+  mutable std::vector<int> widths;
+};
+
+PointCloud photoLikeCloud() {
+  PointCloud cloud;
+  for (int azimuth = -10; azimuth < 10; ++azimuth)
+    for (int elevation = -5; elevation < 5; ++elevation) addCell(cloud, azimuth, elevation, 2 * int(kPhotoLikeDensity));
+  return cloud;
+}
+
 }  // namespace
+
+TEST(MatchedEvidence, WhereTheFullWidthFindsNothingTheRouteRunsAgainAtHalfOfIt) {
+  const PinholeCamera wide(1600, 900, 1200, 1200, 800, 450);
+  const WidthRecorder matcher;
+  const MatchedEvidence evidence = matchedEvidence(photoLikeCloud(), ImageU8(1600, 900), wide, matcher);
+  EXPECT_TRUE(evidence.skipped_because.empty());
+  EXPECT_TRUE(evidence.candidates.empty());
+  const int full = MatchRouteOptions{}.max_image_width;
+  EXPECT_EQ(matcher.widths, (std::vector<int>{full, full / 2}));
+}
+
+TEST(MatchedEvidence, ACameraNoWiderThanHalfTheWidthIsMatchedOnce) {
+  const int half = MatchRouteOptions{}.max_image_width / 2;
+  const PinholeCamera narrow(half, half * 3 / 4, half, half, half / 2.0, half * 3 / 8.0);
+  const WidthRecorder matcher;
+  matchedEvidence(photoLikeCloud(), ImageU8(narrow.width(), narrow.height()), narrow, matcher);
+  EXPECT_EQ(matcher.widths, (std::vector<int>{half}));
+}
 
 TEST(MatchedEvidence, AngularDensityIsPointsPerOccupiedDegreeCell) {
   PointCloud cloud;

@@ -31,9 +31,20 @@ MatchedEvidence matchedEvidence(const PointCloud& cloud, const ImageU8& image, c
                                std::to_string(int(density)) + " points per square degree)";
     return evidence;
   }
-  MatchRouteResult route = runMatchRoute(cloud, image, camera, matcher);
-  for (const MatchedCandidate& c : route.candidates) evidence.candidates.push_back({c.T_camera_lidar, 0.0});
+  MatchRouteOptions options;
+  MatchRouteResult route = runMatchRoute(cloud, image, camera, matcher, options);
   evidence.matches = std::move(route.matches);
+  // A local map rendered at the photo-like width is still speckled where its points spread over surfaces seen
+  // from many places; at half the width each pixel gathers four times as many. On a simulated HDL-64 street map
+  // (7513) the full width found 2 right matches of 515 and no candidate, half of it 11 of 224 and two candidates
+  // 1.1-1.3 deg from the truth. Only where the full width found nothing: on a dense scan (7211) with one candidate
+  // at the full width, adding the narrower width's took the answer from 0.27 to 3.6 deg off.
+  options.max_image_width /= 2;
+  if (route.candidates.empty() && camera.width() > options.max_image_width) {
+    route = runMatchRoute(cloud, image, camera, matcher, options);
+    evidence.matches.insert(evidence.matches.end(), route.matches.begin(), route.matches.end());
+  }
+  for (const MatchedCandidate& c : route.candidates) evidence.candidates.push_back({c.T_camera_lidar, 0.0});
   return evidence;
 }
 

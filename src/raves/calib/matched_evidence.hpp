@@ -32,7 +32,8 @@ double angularDensity(const PointCloud& cloud);
 /// The angular density from which a cloud renders a photo-like intensity image.
 constexpr double kPhotoLikeDensity = 40.0;
 
-/// Runs the route when the cloud is at least `min_density` points per square degree (see angularDensity).
+/// Runs the route when the cloud is at least `min_density` points per square degree (see angularDensity), and
+/// again at half the width where it found no candidate; the matches of both are kept.
 MatchedEvidence matchedEvidence(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
                                 const Matcher& matcher, double min_density = kPhotoLikeDensity);
 
