@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <chrono>
@@ -247,7 +248,20 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
                                  options.guided_matching);
   progress("refine", 0.0);
   const Eigen::Isometry3d verified_pose = best.refined.T_camera_lidar;
-  const FinalEstimate final_estimate = estimator.estimate(verified_pose, refinements.of(best.fine_only));
+  // The same estimate from a start half a degree and 3 cm away must reach the same answer, or the alignment has
+  // no single optimum to trust. Guided matching is repeated from there; without it (or when it confirms nothing
+  // from there) the edges are refined coarse to fine, since at full resolution alone they would not walk that
+  // far. (Refined coarse to fine from nudged guided poses instead, right answers on 5 of 30 dense simulated scenes
+  // ended 3.4-6.8 cm or 0.4-1.3 deg away: the coarse levels' bias.) The repeat runs beside the estimate and counts
+  // only where the estimate was guided.
+  const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
+  FinalEstimate final_estimate;
+  std::optional<FinalEstimate> repeated;
+  tbb::parallel_invoke([&] { final_estimate = estimator.estimate(verified_pose, refinements.of(best.fine_only)); },
+                       [&] {
+                         if (options.guided_matching) repeated = estimator.estimate(perturbLeft(verified_pose, nudge), fine_only);
+                       });
+  if (!final_estimate.guided) repeated.reset();
   const FactorSet& points = final_estimate.points;
   best.refined = final_estimate.refined;
   if (final_estimate.guided) {
@@ -256,14 +270,6 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   }
   result.statistics["verified_fine_only"] = best.fine_only;
   result.statistics["verified_from_centre_sweep"] = best.from_centre_sweep;
-  // The same estimate from a start half a degree and 3 cm away must reach the same answer, or the alignment has
-  // no single optimum to trust. Guided matching is repeated from there; without it (or when it confirms nothing
-  // from there) the edges are refined coarse to fine, since at full resolution alone they would not walk that
-  // far. (Refined coarse to fine from nudged guided poses instead, right answers on 5 of 30 dense simulated scenes
-  // ended 3.4-6.8 cm or 0.4-1.3 deg away: the coarse levels' bias.)
-  const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
-  std::optional<FinalEstimate> repeated;
-  if (final_estimate.guided) repeated = estimator.estimate(perturbLeft(verified_pose, nudge), fine_only);
   const bool guided_repeated = repeated && repeated->guided;
   const OptimisationResult check =
       guided_repeated ? repeated->refined

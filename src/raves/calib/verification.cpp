@@ -1,8 +1,12 @@
 #include "raves/calib/verification.hpp"
 
 #include <spdlog/spdlog.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
+#include <iterator>
+#include <mutex>
 
 #include "raves/calib/centre_sweep.hpp"
 
@@ -76,9 +80,11 @@ std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>&
   auto dropBeyondGuess = [&](std::vector<VerifiedPose>& list) {
     std::erase_if(list, [&](const VerifiedPose& v) { return !allowedByGuess(v.refined.T_camera_lidar, search); });
   };
-  std::vector<VerifiedPose> verified;
-  for (std::size_t i = 0; i < to_verify.size(); ++i) {
-    progress(double(i) / double(to_verify.size()));
+  // Candidates are verified side by side, each on its own: the same poses in the same order as one at a time.
+  std::vector<std::array<VerifiedPose, 2>> per_candidate(to_verify.size());
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  tbb::parallel_for(std::size_t(0), to_verify.size(), [&](std::size_t i) {
     // Two more starts than the candidate itself (measured on 18 dense cases: 9 right instead of 7).
     const RotationCandidate located = searchCentreAndRotation(
         judges.search_coarse, {judges.search_middle, judges.search_fine, judges.search_fine}, to_verify[i], 0.5, 0.25,
@@ -87,23 +93,31 @@ std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>&
     // also their own bias (from the exact truth of simulated scenes they walked 0.9-4.4 deg away on 3 of 8);
     // with both, 10 of 18 dense cases were right instead of 9, and 8 of 21 real pairs from a guess instead of 5.
     for (const bool fine_only : {false, true}) {
-      verified.push_back(verifyPose(fit_edges, judges, located.T_camera_lidar, refinements, fine_only));
+      VerifiedPose& v = per_candidate[i][fine_only];
+      v = verifyPose(fit_edges, judges, located.T_camera_lidar, refinements, fine_only);
       spdlog::debug("candidate {}{}: search score {:.4f}, held-out score {:.4f}, {:.3f} bits, {} features", i,
-                    fine_only ? " (fine only)" : "", to_verify[i].score, verified.back().score,
-                    verified.back().information, verified.back().refined.active);
+                    fine_only ? " (fine only)" : "", to_verify[i].score, v.score, v.information, v.refined.active);
     }
-  }
+    const std::lock_guard lock(progress_mutex);
+    progress(double(++done) / double(to_verify.size()));
+  });
+  std::vector<VerifiedPose> verified;
+  for (auto& both : per_candidate)
+    for (VerifiedPose& v : both) verified.push_back(std::move(v));
   dropBeyondGuess(verified);
   if (verified.empty()) return verified;
   rankVerified(verified, ranking);
   // The winner's camera centre swept, the rotation re-fitted at each: the best few are verified alike (measured
   // on 18 dense cases: 11 right instead of 10, 9 accepted instead of 7; a room 2.6 deg / 31 cm off ended 0.03 deg
   // / 0.2 cm off).
-  for (const RotationCandidate& swept : sweepCentres(judges.search_coarse, judges.search_middle, judges.search_fine,
-                                                     verified.front().refined.T_camera_lidar)) {
-    verified.push_back(verifyPose(fit_edges, judges, swept.T_camera_lidar, refinements, true));
-    verified.back().from_centre_sweep = true;
-  }
+  const std::vector<RotationCandidate> swept = sweepCentres(judges.search_coarse, judges.search_middle,
+                                                            judges.search_fine, verified.front().refined.T_camera_lidar);
+  std::vector<VerifiedPose> swept_verified(swept.size());
+  tbb::parallel_for(std::size_t(0), swept.size(), [&](std::size_t i) {
+    swept_verified[i] = verifyPose(fit_edges, judges, swept[i].T_camera_lidar, refinements, true);
+    swept_verified[i].from_centre_sweep = true;
+  });
+  std::move(swept_verified.begin(), swept_verified.end(), std::back_inserter(verified));
   dropBeyondGuess(verified);
   rankVerified(verified, ranking);
   return verified;
