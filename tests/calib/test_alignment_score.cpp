@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "raves/calib/alignment_score.hpp"
 #include "raves/core/transform.hpp"
@@ -76,6 +77,51 @@ TEST(AlignmentScore, RewardsPointsOnAnEdgeOfTheirOwnOrientation) {
   std::vector<Eigen::Vector3f> half_hidden = on_line;
   for (const auto& p : on_line) half_hidden.push_back(-p);
   EXPECT_NEAR(scorer.score(cloudOf(half_hidden, {0, 1, 0}), T), along / 2, 1e-12);
+}
+
+// Lines every 40 px both ways: most pixels lie near an edge of some orientation.
+ImageEdges grid() {
+  ImageEdges edges;
+  edges.width = 640;
+  edges.height = 480;
+  for (int y = 0; y < 480; ++y)
+    for (int x = 0; x < 640; ++x) {
+      if (x % 40 == 0) edges.pixels.push_back({Eigen::Vector2f(float(x), float(y)), Eigen::Vector2f(1, 0), 1.0f, x, y});
+      if (y % 40 == 0) edges.pixels.push_back({Eigen::Vector2f(float(x), float(y)), Eigen::Vector2f(0, 1), 1.0f, x, y});
+    }
+  return edges;
+}
+
+TEST(AlignmentScore, ThePointsThatMayImageScoreExactlyAsAllDoAtEveryRollAboutTheAxis) {
+  const AlignmentScorer scorer(grid(), pinhole(), 1.0, 2.0);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> normal;
+  std::uniform_real_distribution<float> range(1.0f, 30.0f);
+  EdgeCloud all;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3f bearing = Eigen::Vector3f(normal(rng), normal(rng), normal(rng)).normalized();
+    all.points.push_back(range(rng) * bearing);
+    const Eigen::Vector3f direction = Eigen::Vector3f(normal(rng), normal(rng), normal(rng)).normalized();
+    all.directions.push_back(i % 3 ? direction : Eigen::Vector3f::Zero());
+  }
+  const std::vector<Eigen::Vector3d> centres{Eigen::Vector3d::Zero(), Eigen::Vector3d(0.4, -0.3, 0.2)};
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    for (const Eigen::Vector3d& centre : centres) {
+      const EdgeCloud in_view = scorer.mayImage(all, axis, centre);
+      EXPECT_LT(in_view.size(), all.size() / 3);  // a 77 x 62 degree view sees a small part of the sphere
+      for (int roll = 0; roll < 12; ++roll) {
+        Eigen::Matrix3d R_lidar_camera = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+        R_lidar_camera = Eigen::AngleAxisd(roll * 0.5, axis).toRotationMatrix() * R_lidar_camera;
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = R_lidar_camera.transpose();
+        T.translation() = -(T.linear() * centre);
+        const double every = scorer.score(all, T);
+        EXPECT_NE(every, 0.0);
+        EXPECT_EQ(scorer.score(in_view, T, all.size()), every);
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -68,6 +68,9 @@ EdgeCloud subsampled(const EdgeCloud& edges, std::size_t max_points) {
 
 AlignmentScorer::AlignmentScorer(const ImageEdges& edges, const CameraModel& camera, double scale, double sigma_px)
     : camera_(camera.scaled(scale)), min_cos_in_view_(minCosInView(*camera_)) {
+  const double widest = std::acos(double(min_cos_in_view_));
+  if (min_cos_in_view_ > -1.0f && widest + kDegToRad < std::numbers::pi)
+    min_cos_may_image_ = float(std::cos(widest + kDegToRad));
   const int w = camera_->width(), h = camera_->height();
   std::vector<ImageF> hits(kBins, ImageF(w, h, 1, 0.f));
   ImageF all(w, h, 1, 0.f);
@@ -91,7 +94,25 @@ AlignmentScorer::AlignmentScorer(const ImageEdges& edges, const CameraModel& cam
 }
 
 double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T) const {
-  if (edges.size() == 0) return 0.0;
+  return score(edges, T, edges.size());
+}
+
+EdgeCloud AlignmentScorer::mayImage(const EdgeCloud& edges, const Eigen::Vector3d& axis,
+                                    const Eigen::Vector3d& centre) const {
+  if (min_cos_may_image_ <= -1.0f) return edges;
+  const Eigen::Vector3f a = axis.cast<float>(), c = centre.cast<float>();
+  EdgeCloud out;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Eigen::Vector3f ray = edges.points[i] - c;
+    if (a.dot(ray) < min_cos_may_image_ * ray.norm()) continue;
+    out.points.push_back(edges.points[i]);
+    out.directions.push_back(edges.directions[i]);
+  }
+  return out;
+}
+
+double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T, std::size_t point_count) const {
+  if (point_count == 0) return 0.0;
   const Eigen::Matrix3f R = T.rotation().cast<float>();
   const Eigen::Vector3f t = T.translation().cast<float>();
   double sum = 0.0;
@@ -118,7 +139,7 @@ double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T
     const double pos = binPosition(std::atan2(dir.y(), dir.x()), kBins);
     sum += oriented_[std::min(kBins - 1, int(pos))].at(x, y);
   }
-  return sum / double(edges.size());
+  return sum / double(point_count);
 }
 
 double AlignmentScorer::peakContrast(const EdgeCloud& edges, const Eigen::Isometry3d& T, double offset_deg) const {

@@ -31,6 +31,13 @@ class AlignmentScorer {
 
   /// Mean chance-corrected proximity over all edge points (points out of view count zero), in [-1, 1].
   double score(const EdgeCloud& edges, const Eigen::Isometry3d& T_camera_lidar) const;
+  /// The same sum over `edges`, divided by `point_count`: with the points that may image (mayImage) and the count
+  /// of all, exactly the score of all.
+  double score(const EdgeCloud& edges, const Eigen::Isometry3d& T_camera_lidar, std::size_t point_count) const;
+  /// The points that may image in a camera at `centre` (LiDAR frame) whose optical axis is `axis` (unit, LiDAR
+  /// frame), whatever its roll about that axis: those within a cone a degree wider than the one the image sees.
+  /// Rotations that share an optical axis (a grid's rolls) score them instead of every point.
+  EdgeCloud mayImage(const EdgeCloud& edges, const Eigen::Vector3d& axis, const Eigen::Vector3d& centre) const;
   /// How sharply the score peaks at T: the score at T less the mean score at rotations `offset_deg` away
   /// (about each camera axis, both ways), over the score at T. Near 1 for a true alignment, which is lost a
   /// degree away; near 0 for a pose that only sits on texture, where any nearby pose scores as well.
@@ -48,6 +55,7 @@ class AlignmentScorer {
 
   std::unique_ptr<CameraModel> camera_;
   float min_cos_in_view_ = -1.0f;  // cosine of the widest angle off the optical axis that images
+  float min_cos_may_image_ = -1.0f;  // of that angle and a degree more
   std::vector<ImageF> oriented_;  // kBins maps, indexed by line-direction bin
   ImageF any_;                    // for points without a direction
 };

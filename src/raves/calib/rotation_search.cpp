@@ -156,14 +156,27 @@ std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std
   }
   const std::vector<Eigen::Vector3d> centres = centreGrid(middle, options.centre_radius_m, options.centre_step_m);
   // Each rotation keeps its best centre: peaks are then distinct rotations, each with where it looks from.
+  // Rotations in a row that share an optical axis (the uniform grid's rolls about it) score only the points that
+  // may image along that axis, with the same result: most of a spinning LiDAR's edges lie outside any one view.
+  std::vector<std::size_t> runs;  // where each run of a shared optical axis begins, then the end
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    if (i == 0 || grid[i].row(2) != grid[i - 1].row(2)) runs.push_back(i);
+  runs.push_back(grid.size());
+  const AlignmentScorer& scorer = *scorers.front();
   std::vector<RotationCandidate> scored(grid.size());
-  tbb::parallel_for(std::size_t(0), grid.size(), [&](std::size_t i) {
+  tbb::parallel_for(std::size_t(0), runs.size() - 1, [&](std::size_t run) {
+    const std::size_t begin = runs[run], end = runs[run + 1];
     for (const Eigen::Vector3d& c : centres) {
-      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.linear() = grid[i];
-      T.translation() = -(grid[i] * c);
-      const double s = scorers.front()->score(edges, T);
-      if (s > scored[i].score || &c == &centres.front()) scored[i] = {T, s};
+      EdgeCloud in_view;
+      if (end - begin > 1) in_view = scorer.mayImage(edges, grid[begin].row(2).transpose(), c);
+      const EdgeCloud& scored_points = end - begin > 1 ? in_view : edges;
+      for (std::size_t i = begin; i < end; ++i) {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = grid[i];
+        T.translation() = -(grid[i] * c);
+        const double s = scorer.score(scored_points, T, edges.size());
+        if (s > scored[i].score || &c == &centres.front()) scored[i] = {T, s};
+      }
     }
   });
   std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
