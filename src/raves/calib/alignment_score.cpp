@@ -68,6 +68,8 @@ EdgeCloud subsampled(const EdgeCloud& edges, std::size_t max_points) {
 
 AlignmentScorer::AlignmentScorer(const ImageEdges& edges, const CameraModel& camera, double scale, double sigma_px)
     : camera_(camera.scaled(scale)), min_cos_in_view_(minCosInView(*camera_)) {
+  for (int k = 1; k < kBins; ++k)
+    bin_boundaries_[k - 1] = {std::cos(k * std::numbers::pi / kBins), std::sin(k * std::numbers::pi / kBins)};
   const double widest = std::acos(double(min_cos_in_view_));
   if (min_cos_in_view_ > -1.0f && widest + kDegToRad < std::numbers::pi)
     min_cos_may_image_ = float(std::cos(widest + kDegToRad));
@@ -95,6 +97,13 @@ AlignmentScorer::AlignmentScorer(const ImageEdges& edges, const CameraModel& cam
 
 double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T) const {
   return score(edges, T, edges.size());
+}
+
+int AlignmentScorer::directionBin(Eigen::Vector2d dir) const {
+  if (dir.y() < 0 || (dir.y() == 0 && dir.x() < 0)) dir = -dir;  // into [0, pi)
+  int bin = 0;
+  while (bin + 1 < kBins && bin_boundaries_[bin].x() * dir.y() - bin_boundaries_[bin].y() * dir.x() >= 0) ++bin;
+  return bin;
 }
 
 EdgeCloud AlignmentScorer::mayImage(const EdgeCloud& edges, const Eigen::Vector3d& axis,
@@ -136,8 +145,7 @@ double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T
       sum += any_.at(x, y);
       continue;
     }
-    const double pos = binPosition(std::atan2(dir.y(), dir.x()), kBins);
-    sum += oriented_[std::min(kBins - 1, int(pos))].at(x, y);
+    sum += oriented_[directionBin(dir)].at(x, y);
   }
   return sum / double(point_count);
 }

@@ -4,6 +4,7 @@
 // and each map has its local mean subtracted: a point landing in densely textured areas (foliage, gravel),
 // where any pose would find an edge nearby, scores about zero, and only alignment beyond chance counts.
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -52,6 +53,11 @@ class AlignmentScorer {
   /// Whether a camera-frame point lies outside the cone the image can see (tested before projecting: most of a
   /// spinning sweep does).
   bool outsideView(const Eigen::Vector3f& p) const { return p.z() < min_cos_in_view_ * p.norm(); }
+  /// The orientation bin of an image direction, floor(angle in [0, pi) / bin width), found from the boundaries it
+  /// lies past, without an arctangent (a tenth of the search's time on a sweep).
+  int directionBin(Eigen::Vector2d dir) const;
+
+  std::array<Eigen::Vector2d, kBins - 1> bin_boundaries_;  // unit vectors at k pi / kBins
 
   std::unique_ptr<CameraModel> camera_;
   float min_cos_in_view_ = -1.0f;  // cosine of the widest angle off the optical axis that images
