@@ -111,8 +111,9 @@ TEST(AlignmentScore, ThePointsThatMayImageScoreExactlyAsAllDoAtEveryRollAboutThe
       const EdgeCloud in_view = scorer.mayImage(all, axis, centre);
       EXPECT_LT(in_view.size(), all.size() / 3);  // a 77 x 62 degree view sees a small part of the sphere
       for (int roll = 0; roll < 12; ++roll) {
-        Eigen::Matrix3d R_lidar_camera = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
-        R_lidar_camera = Eigen::AngleAxisd(roll * 0.5, axis).toRotationMatrix() * R_lidar_camera;
+        const Eigen::Matrix3d R_lidar_camera =
+            Eigen::AngleAxisd(roll * 0.5, axis).toRotationMatrix() *
+            Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
         T.linear() = R_lidar_camera.transpose();
         T.translation() = -(T.linear() * centre);

@@ -57,13 +57,12 @@ class AlignmentScorer {
   /// lies past, without an arctangent (a tenth of the search's time on a sweep).
   int directionBin(Eigen::Vector2d dir) const;
 
-  std::array<Eigen::Vector2d, kBins - 1> bin_boundaries_;  // unit vectors at k pi / kBins
-
   std::unique_ptr<CameraModel> camera_;
   float min_cos_in_view_ = -1.0f;  // cosine of the widest angle off the optical axis that images
   float min_cos_may_image_ = -1.0f;  // of that angle and a degree more
   std::vector<ImageF> oriented_;  // kBins maps, indexed by line-direction bin
   ImageF any_;                    // for points without a direction
+  std::array<Eigen::Vector2d, kBins - 1> bin_boundaries_;  // unit vectors at k pi / kBins, the bins' boundaries
 };
 
 /// One (cloud, image) pair's share of a score over several pairs of one rig: its edge points and the scorer of

@@ -257,10 +257,11 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
   FinalEstimate final_estimate;
   std::optional<FinalEstimate> repeated;
-  tbb::parallel_invoke([&] { final_estimate = estimator.estimate(verified_pose, refinements.of(best.fine_only)); },
-                       [&] {
-                         if (options.guided_matching) repeated = estimator.estimate(perturbLeft(verified_pose, nudge), fine_only);
-                       });
+  tbb::parallel_invoke(
+      [&] { final_estimate = estimator.estimate(verified_pose, refinements.of(best.fine_only)); },
+      [&] {
+        if (options.guided_matching) repeated = estimator.estimate(perturbLeft(verified_pose, nudge), fine_only);
+      });
   if (!final_estimate.guided) repeated.reset();
   const FactorSet& points = final_estimate.points;
   best.refined = final_estimate.refined;

@@ -110,8 +110,8 @@ std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>&
   // The winner's camera centre swept, the rotation re-fitted at each: the best few are verified alike (measured
   // on 18 dense cases: 11 right instead of 10, 9 accepted instead of 7; a room 2.6 deg / 31 cm off ended 0.03 deg
   // / 0.2 cm off).
-  const std::vector<RotationCandidate> swept = sweepCentres(judges.search_coarse, judges.search_middle,
-                                                            judges.search_fine, verified.front().refined.T_camera_lidar);
+  const std::vector<RotationCandidate> swept = sweepCentres(
+      judges.search_coarse, judges.search_middle, judges.search_fine, verified.front().refined.T_camera_lidar);
   std::vector<VerifiedPose> swept_verified(swept.size());
   tbb::parallel_for(std::size_t(0), swept.size(), [&](std::size_t i) {
     swept_verified[i] = verifyPose(fit_edges, judges, swept[i].T_camera_lidar, refinements, true);
