@@ -57,8 +57,9 @@ std::vector<RotationCandidate> candidatesToVerify(const std::vector<RotationCand
                    matched_candidates.begin() + std::min(matched_candidates.size(), 2 * pair_count));
   // The search's candidates the information agrees with best join those verified: on simulated local maps of
   // spinning LiDARs the edges ranked a candidate 1-9 deg from the truth 7th-60th, where its information ranked it
-  // first to third.
-  constexpr std::size_t kInformationProposals = 2;
+  // first to third. Three, not two: the OS1-128 room map 7505's candidate 5.1 deg off, the 13th by the edges and
+  // third by the information, verified 0.81 deg / 8.1 cm off (20 maps: 16 right instead of 15, the rest the same).
+  constexpr std::size_t kInformationProposals = 3;
   if (judges.informed && search_candidates.size() > search_count) {
     std::vector<std::pair<double, std::size_t>> by_information;
     for (std::size_t i = search_count; i < search_candidates.size(); ++i)

@@ -41,7 +41,7 @@ JudgedPose judged(const VerifiedPose& v);
 void rankVerified(std::vector<VerifiedPose>& list, const RankingOptions& ranking);
 
 /// The candidates worth verifying: the searches' best six (at least two per pair) per search of a pair, the
-/// matching route's best two per pair, and the two further search candidates the intensities' information
+/// matching route's best two per pair, and the three further search candidates the intensities' information
 /// prefers. `search_candidates` interleaves `searches_per_pair * pair_count` searches.
 std::vector<RotationCandidate> candidatesToVerify(const std::vector<RotationCandidate>& search_candidates,
                                                   const std::vector<RotationCandidate>& matched_candidates,
