@@ -166,10 +166,10 @@ std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std
   std::vector<RotationCandidate> scored(grid.size());
   tbb::parallel_for(std::size_t(0), runs.size() - 1, [&](std::size_t run) {
     const std::size_t begin = runs[run], end = runs[run + 1];
+    const bool shared = end - begin > 1;  // a lone rotation gains nothing from the selection
     for (const Eigen::Vector3d& c : centres) {
-      EdgeCloud in_view;
-      if (end - begin > 1) in_view = scorer.mayImage(edges, grid[begin].row(2).transpose(), c);
-      const EdgeCloud& scored_points = end - begin > 1 ? in_view : edges;
+      const EdgeCloud in_view = shared ? scorer.mayImage(edges, grid[begin].row(2).transpose(), c) : EdgeCloud{};
+      const EdgeCloud& scored_points = shared ? in_view : edges;
       for (std::size_t i = begin; i < end; ++i) {
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
         T.linear() = grid[i];
