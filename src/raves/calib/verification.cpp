@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <iterator>
+#include <limits>
 #include <mutex>
 
 #include "raves/calib/centre_sweep.hpp"
+#include "raves/calib/closer_look.hpp"
+#include "raves/core/transform.hpp"
 
 namespace raves {
 
@@ -45,6 +48,21 @@ void rankVerified(std::vector<VerifiedPose>& list, const RankingOptions& ranking
   list = std::move(ordered);
 }
 
+void keepBasinUnlessEdgesPrefer(std::vector<VerifiedPose>& ranked, const Eigen::Matrix3d& R_before,
+                                double distinct_deg) {
+  auto inBasinBefore = [&](const VerifiedPose& v) {
+    return rotationAngleDeg(v.refined.T_camera_lidar.rotation() * R_before.transpose()) <= distinct_deg;
+  };
+  if (inBasinBefore(ranked.front())) return;
+  double best_before = -std::numeric_limits<double>::infinity();  // stays so when no pose of that basin is left
+  for (const VerifiedPose& v : ranked)
+    if (inBasinBefore(v)) best_before = std::max(best_before, v.score);
+  if (ranked.front().score > best_before) return;
+  std::stable_partition(ranked.begin(), ranked.end(), inBasinBefore);
+  std::stable_sort(ranked.begin(), std::partition_point(ranked.begin(), ranked.end(), inBasinBefore),
+                   [](const auto& a, const auto& b) { return a.score > b.score; });
+}
+
 std::vector<RotationCandidate> candidatesToVerify(const std::vector<RotationCandidate>& search_candidates,
                                                   const std::vector<RotationCandidate>& matched_candidates,
                                                   std::size_t pair_count, std::size_t searches_per_pair,
@@ -71,6 +89,27 @@ std::vector<RotationCandidate> candidatesToVerify(const std::vector<RotationCand
   }
   return to_verify;
 }
+
+namespace {
+
+// The best pose of each of the `count` basins (rotations farther apart than `distinct_deg`) that follow the
+// winner's, best first.
+std::vector<Eigen::Isometry3d> runnerUpBasinLeaders(const std::vector<VerifiedPose>& ranked, double distinct_deg,
+                                                    std::size_t count) {
+  std::vector<Eigen::Isometry3d> leaders;
+  for (const VerifiedPose& v : ranked) {
+    if (leaders.size() > count) break;
+    const Eigen::Isometry3d& T = v.refined.T_camera_lidar;
+    const bool new_basin = std::none_of(leaders.begin(), leaders.end(), [&](const Eigen::Isometry3d& leader) {
+      return rotationAngleDeg(T.rotation() * leader.rotation().transpose()) <= distinct_deg;
+    });
+    if (new_basin) leaders.push_back(T);
+  }
+  if (!leaders.empty()) leaders.erase(leaders.begin());
+  return leaders;
+}
+
+}  // namespace
 
 std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>& to_verify,
                                            const std::vector<PairEdges>& fit_edges, const RigJudges& judges,
@@ -108,6 +147,26 @@ std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>&
   dropBeyondGuess(verified);
   if (verified.empty()) return verified;
   rankVerified(verified, ranking);
+  // A closer look around the leaders of the two basins behind the winner's, each peak refined at full
+  // resolution: the right basin need not lead (on a simulated room the truth's basin came third, behind two
+  // half-turns, its pose 8.5 deg off; looked at closer, 1.0 deg off, then refined to 0.06 deg / 0.5 cm). The
+  // winner's own basin is left to the centre sweep: looked at closer, a pose whose rotation and centre errors
+  // cancel (3.2 deg / 48 cm off) led it on a simulated room, and the sweep around it missed the right centre.
+  constexpr std::size_t kBasinsLookedAt = 2;
+  const Eigen::Matrix3d R_leader_before = verified.front().refined.T_camera_lidar.rotation();
+  std::vector<RotationCandidate> closer;
+  for (const Eigen::Isometry3d& leader : runnerUpBasinLeaders(verified, ranking.distinct_deg, kBasinsLookedAt)) {
+    const std::vector<RotationCandidate> peaks = lookCloser(judges.search_middle, judges.search_fine, leader);
+    closer.insert(closer.end(), peaks.begin(), peaks.end());
+  }
+  std::vector<VerifiedPose> closer_verified(closer.size());
+  tbb::parallel_for(std::size_t(0), closer.size(), [&](std::size_t i) {
+    closer_verified[i] = verifyPose(fit_edges, judges, closer[i].T_camera_lidar, refinements, true);
+  });
+  std::move(closer_verified.begin(), closer_verified.end(), std::back_inserter(verified));
+  dropBeyondGuess(verified);
+  rankVerified(verified, ranking);
+  keepBasinUnlessEdgesPrefer(verified, R_leader_before, ranking.distinct_deg);
   // The winner's camera centre swept, the rotation re-fitted at each: the best few are verified alike (measured
   // on 18 dense cases: 11 right instead of 10, 9 accepted instead of 7; a room 2.6 deg / 31 cm off ended 0.03 deg
   // / 0.2 cm off).
@@ -121,6 +180,7 @@ std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>&
   std::move(swept_verified.begin(), swept_verified.end(), std::back_inserter(verified));
   dropBeyondGuess(verified);
   rankVerified(verified, ranking);
+  keepBasinUnlessEdgesPrefer(verified, R_leader_before, ranking.distinct_deg);
   return verified;
 }
 
