@@ -34,15 +34,7 @@ std::vector<RotationCandidate> lookCloser(const std::vector<ScoredEdges>& grid, 
     scored[i] = {T, combinedScore(grid, T)};
   });
   std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
-  std::vector<RotationCandidate> peaks;
-  for (const RotationCandidate& c : scored) {
-    if (int(peaks.size()) >= options.peaks) break;
-    const bool distinct = std::none_of(peaks.begin(), peaks.end(), [&](const RotationCandidate& p) {
-      return rotationAngleDeg(p.T_camera_lidar.rotation() * c.T_camera_lidar.rotation().transpose()) <
-             options.min_peak_separation_deg;
-    });
-    if (distinct) peaks.push_back(c);
-  }
+  std::vector<RotationCandidate> peaks = distinctPeaks(scored, options.peaks, options.min_peak_separation_deg);
   // Rotation and centre polished together: from the start's centre the sharper peak can sit a little aside.
   constexpr double kCentreStepM = 0.05, kMaxCentreShiftM = 0.25;
   tbb::parallel_for(std::size_t(0), peaks.size(), [&](std::size_t i) {

@@ -64,6 +64,20 @@ std::vector<Eigen::Vector3d> centreGrid(const Eigen::Vector3d& middle, double ra
   return centres;
 }
 
+std::vector<RotationCandidate> distinctPeaks(const std::vector<RotationCandidate>& best_first, int count,
+                                             double min_separation_deg) {
+  std::vector<RotationCandidate> peaks;
+  for (const RotationCandidate& c : best_first) {
+    if (int(peaks.size()) >= count) break;
+    const bool distinct = std::none_of(peaks.begin(), peaks.end(), [&](const RotationCandidate& p) {
+      return rotationAngleDeg(p.T_camera_lidar.rotation() * c.T_camera_lidar.rotation().transpose()) <
+             min_separation_deg;
+    });
+    if (distinct) peaks.push_back(c);
+  }
+  return peaks;
+}
+
 RotationCandidate polishCandidate(const EdgeCloud& edges, const AlignmentScorer& scorer, RotationCandidate start,
                                   double initial_step_deg, double final_step_deg, bool with_translation,
                                   double translation_step_m, double max_centre_shift_m) {
@@ -181,16 +195,7 @@ std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std
   });
   std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
 
-  // Distinct peaks: greedy non-maximum suppression by rotation distance.
-  std::vector<RotationCandidate> peaks;
-  for (const auto& c : scored) {
-    if (int(peaks.size()) >= options.peaks) break;
-    const bool distinct = std::none_of(peaks.begin(), peaks.end(), [&](const auto& p) {
-      return rotationAngleDeg(p.T_camera_lidar.rotation() * c.T_camera_lidar.rotation().transpose()) <
-             options.min_peak_separation_deg;
-    });
-    if (distinct) peaks.push_back(c);
-  }
+  std::vector<RotationCandidate> peaks = distinctPeaks(scored, options.peaks, options.min_peak_separation_deg);
 
   // Polish each peak on every finer level, halving the step from the grid's half-spacing.
   tbb::parallel_for(std::size_t(0), peaks.size(), [&](std::size_t i) {

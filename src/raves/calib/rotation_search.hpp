@@ -49,6 +49,11 @@ std::vector<Eigen::Matrix3d> rotationGrid(double step_deg);
 std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std::vector<const AlignmentScorer*>& scorers,
                                                const RotationSearchOptions& options);
 
+/// Greedy non-maximum suppression by rotation distance: of `best_first` (sorted by score), at most `count`, each
+/// at least `min_separation_deg` from every one taken before it.
+std::vector<RotationCandidate> distinctPeaks(const std::vector<RotationCandidate>& best_first, int count,
+                                             double min_separation_deg);
+
 /// Pattern search over small rotations (and optionally translations) that raises `scorer`'s score. Translation
 /// steps never take the camera centre farther than `max_centre_shift_m` from where `start` has it: the score
 /// alone would let it wander onto coincidental alignments.
