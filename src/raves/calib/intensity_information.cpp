@@ -12,6 +12,10 @@ namespace raves {
 namespace {
 
 constexpr int kBins = IntensityInformation::kBins;
+constexpr int kNothing = kBins;  // the intensity class of a ray with no return
+constexpr double kGridPixels = 65536.0;
+// Fewer pixels in view with returns give the rays with none no weight: the density would be a guess.
+constexpr double kMinReturnPixels = 256.0;
 
 // Equal-population bins of 256 grey levels: the scores do not depend on exposure or contrast.
 std::array<std::uint8_t, 256> equalisedLevels(const std::array<double, 256>& histogram) {
@@ -62,7 +66,7 @@ std::vector<std::uint8_t> intensityBins(const std::vector<float>& intensity) {
 
 IntensityInformation::IntensityInformation(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
                                            std::size_t max_points)
-    : camera_(camera) {
+    : camera_(camera), free_space_(cloud) {
   if (!cloud.hasIntensity() || cloud.size() < kMinVisiblePoints) return;
   const std::size_t n = cloud.size(), kept = std::min(n, max_points);
   std::vector<float> intensity;
@@ -77,12 +81,20 @@ IntensityInformation::IntensityInformation(const PointCloud& cloud, const ImageU
   }
   intensity_bins_ = intensityBins(intensity);
   grey_bins_ = greyBins(image);
+  if (!free_space_.usable()) return;
+  const int step = std::max(1, int(std::ceil(std::sqrt(double(image.width) * image.height / kGridPixels))));
+  for (int y = step / 2; y < image.height; y += step)
+    for (int x = step / 2; x < image.width; x += step)
+      if (const auto bearing = camera.unproject(Eigen::Vector2d(x, y))) {
+        grid_bearings_.push_back(*bearing);
+        grid_grey_bins_.push_back(grey_bins_.at(x, y));
+      }
 }
 
 std::optional<double> IntensityInformation::bits(const Eigen::Isometry3d& T_camera_lidar) const {
   if (!usable()) return std::nullopt;
   const ProjectedCloud projected = projectCloud(points_, camera_, T_camera_lidar);
-  std::vector<double> joint(kBins * kBins, 0.0), a(kBins, 0.0), b(kBins, 0.0);
+  std::vector<double> joint((kBins + 1) * kBins, 0.0), a(kBins + 1, 0.0), b(kBins, 0.0);
   double n = 0.0;
   for (std::size_t i = 0; i < points_.size(); ++i) {
     if (!projected.visible(i)) continue;
@@ -95,11 +107,14 @@ std::optional<double> IntensityInformation::bits(const Eigen::Isometry3d& T_came
     n += 1.0;
   }
   if (n < double(kMinVisiblePoints)) return std::nullopt;
+  addRaysWithoutReturn(T_camera_lidar, n, joint, a, b);
+  n = 0.0;
+  for (const double count : a) n += count;
   double nats = 0.0;
   int occupied_joint = 0, occupied_a = 0, occupied_b = 0;
-  for (int x = 0; x < kBins; ++x) {
+  for (int y = 0; y < kBins; ++y) occupied_b += b[y] > 0;
+  for (int x = 0; x <= kNothing; ++x) {
     occupied_a += a[x] > 0;
-    occupied_b += b[x] > 0;
     for (int y = 0; y < kBins; ++y) {
       const double c = joint[x * kBins + y];
       if (c == 0) continue;
@@ -110,6 +125,29 @@ std::optional<double> IntensityInformation::bits(const Eigen::Isometry3d& T_came
   // Miller-Madow: each entropy estimate is low by (occupied cells - 1) / 2n.
   nats -= double((occupied_joint - 1) - (occupied_a - 1) - (occupied_b - 1)) / (2.0 * n);
   return nats / std::log(2.0);
+}
+
+void IntensityInformation::addRaysWithoutReturn(const Eigen::Isometry3d& T_camera_lidar, double points_in_view,
+                                                std::vector<double>& joint, std::vector<double>& a,
+                                                std::vector<double>& b) const {
+  if (grid_bearings_.empty()) return;
+  const Eigen::Matrix3d R_lidar_camera = T_camera_lidar.linear().transpose();
+  double with_return = 0.0;
+  std::array<double, kBins> without_return{};
+  for (std::size_t i = 0; i < grid_bearings_.size(); ++i) {
+    const FreeSpace::Ray ray = free_space_.along(R_lidar_camera * grid_bearings_[i]);
+    if (ray == FreeSpace::Ray::Return) with_return += 1.0;
+    if (ray == FreeSpace::Ray::Free) without_return[grid_grey_bins_[i]] += 1.0;
+  }
+  if (with_return < kMinReturnPixels) return;
+  // A grid pixel with a return stands for this many points in view.
+  const double weight = points_in_view / with_return;
+  for (int y = 0; y < kBins; ++y) {
+    const double mass = weight * without_return[y];
+    joint[kNothing * kBins + y] += mass;
+    a[kNothing] += mass;
+    b[y] += mass;
+  }
 }
 
 }  // namespace raves

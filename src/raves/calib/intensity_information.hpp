@@ -4,12 +4,15 @@
 // tells right poses from wrong ones by far (on three simulated local maps the truth scored 1.5-7 times what the
 // wrong poses the edges preferred did). Its plain estimate grows as fewer points are seen (maximised from 10 deg
 // off on real KITTI sweeps, it ran to poses showing a few points, at eight to nine times the truth's score), so the
-// small-sample bias is taken off and too few points give no score.
+// small-sample bias is taken off and too few points give no score. Where the LiDAR is a cone (solid-state), the
+// pixels whose rays it got no return along join as one more intensity class, "nothing" (free_space.hpp), weighted
+// to the density of the points in view: the photo's sky then informs the score as the LiDAR's sky does.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
+#include "raves/calib/free_space.hpp"
 #include "raves/core/camera.hpp"
 #include "raves/core/image.hpp"
 #include "raves/core/point_cloud.hpp"
@@ -33,10 +36,18 @@ class IntensityInformation {
   std::optional<double> bits(const Eigen::Isometry3d& T_camera_lidar) const;
 
  private:
+  /// Adds the grid pixels whose rays are free to the histograms (class kBins of `a`), weighted so that the pixels
+  /// with a return would weigh as the `points_in_view`.
+  void addRaysWithoutReturn(const Eigen::Isometry3d& T_camera_lidar, double points_in_view, std::vector<double>& joint,
+                            std::vector<double>& a, std::vector<double>& b) const;
+
   const CameraModel& camera_;
   PointCloud points_;                      // the subsample, positions only
   std::vector<std::uint8_t> intensity_bins_;  // of each point: equal-population bins of the cloud's intensity
   ImageU8 grey_bins_;                      // of each pixel
+  FreeSpace free_space_;
+  std::vector<Eigen::Vector3d> grid_bearings_;  // of an even grid of pixels, where the LiDAR is a cone
+  std::vector<std::uint8_t> grid_grey_bins_;
 };
 
 }  // namespace raves
