@@ -52,7 +52,8 @@ TEST(FreeSpace, AHoleInTheConeIsFreeAndBeyondItNothingIsKnown) {
 
 TEST(FreeSpace, SkyAtTheEdgeOfTheViewIsNotGuessedButSkyBetweenTreesIsFree) {
   // Ground and buildings up to 5 deg, the sky above, and two trunks 20 deg apart reaching 25 deg up.
-  const FreeSpace free(coneCloud([](double az, double el) { return el <= 5 || (std::abs(std::abs(az) - 10) < 1 && el <= 25); }));
+  const FreeSpace free(
+      coneCloud([](double az, double el) { return el <= 5 || (std::abs(std::abs(az) - 10) < 1 && el <= 25); }));
   ASSERT_TRUE(free.usable());
   EXPECT_EQ(free.along(direction(0, 15)), FreeSpace::Ray::Free);     // between the trunks
   EXPECT_EQ(free.along(direction(-10, 15)), FreeSpace::Ray::Return);  // a trunk
@@ -78,7 +79,8 @@ TEST(FreeSpace, TheRingGapsOfACroppedSweepAreNotFree) {
   const FreeSpace free(cropped);
   int free_rays = 0, rays = 0;
   for (double el = -14; el <= 14; el += 0.25)
-    for (double az = -40; az <= 40; az += 0.25, ++rays) free_rays += free.along(direction(az, el)) == FreeSpace::Ray::Free;
+    for (double az = -40; az <= 40; az += 0.25, ++rays)
+      free_rays += free.along(direction(az, el)) == FreeSpace::Ray::Free;
   EXPECT_EQ(free_rays, 0) << "of " << rays;
 }
 
