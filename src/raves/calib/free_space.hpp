@@ -18,6 +18,7 @@ class FreeSpace {
   /// From the points of `cloud`, the LiDAR at its origin. Usable only where they lie in one cone narrower than
   /// `max_half_angle_deg` (a solid-state LiDAR's field of view); a spinning LiDAR's rings have no such bound.
   explicit FreeSpace(const PointCloud& cloud, double max_half_angle_deg = 60.0);
+  FreeSpace() = default;  ///< unusable
 
   bool usable() const { return !rays_.empty(); }
   /// What the LiDAR got along `direction` (any length, LiDAR frame): Outside its field of view or when unusable.

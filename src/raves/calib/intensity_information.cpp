@@ -66,7 +66,7 @@ std::vector<std::uint8_t> intensityBins(const std::vector<float>& intensity) {
 
 IntensityInformation::IntensityInformation(const PointCloud& cloud, const ImageU8& image, const CameraModel& camera,
                                            std::size_t max_points)
-    : camera_(camera), free_space_(cloud) {
+    : camera_(camera) {
   if (!cloud.hasIntensity() || cloud.size() < kMinVisiblePoints) return;
   const std::size_t n = cloud.size(), kept = std::min(n, max_points);
   std::vector<float> intensity;
@@ -81,6 +81,7 @@ IntensityInformation::IntensityInformation(const PointCloud& cloud, const ImageU
   }
   intensity_bins_ = intensityBins(intensity);
   grey_bins_ = greyBins(image);
+  free_space_ = FreeSpace(cloud);
   if (!free_space_.usable()) return;
   const int step = std::max(1, int(std::ceil(std::sqrt(double(image.width) * image.height / kGridPixels))));
   for (int y = step / 2; y < image.height; y += step)

@@ -45,7 +45,7 @@ class IntensityInformation {
   PointCloud points_;                      // the subsample, positions only
   std::vector<std::uint8_t> intensity_bins_;  // of each point: equal-population bins of the cloud's intensity
   ImageU8 grey_bins_;                      // of each pixel
-  FreeSpace free_space_;
+  FreeSpace free_space_;  // only where the information is usable
   std::vector<Eigen::Vector3d> grid_bearings_;  // of an even grid of pixels, where the LiDAR is a cone
   std::vector<std::uint8_t> grid_grey_bins_;
 };
