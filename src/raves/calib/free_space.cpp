@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <optional>
 #include <opencv2/imgproc.hpp>
 
 #include "raves/core/transform.hpp"
+#include "raves/features/direction_cone.hpp"
 
 namespace raves {
 
@@ -17,33 +17,6 @@ constexpr std::size_t kMinPoints = 1000;
 constexpr std::size_t kConeSample = 50000;
 // Directions beyond this quantile of the angle from the mean are strays, not the field of view's edge.
 constexpr double kConeQuantile = 0.995;
-
-struct Cone {
-  Eigen::Vector3d axis;  // the points' mean direction
-  double half_angle = 0.0;
-  std::size_t points = 0;
-};
-
-std::optional<Cone> coneOf(const PointCloud& cloud) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  std::size_t n = 0;
-  for (const auto& p : cloud.points) {
-    const double r = p.cast<double>().norm();
-    if (r > 0 && std::isfinite(r)) sum += p.cast<double>() / r, ++n;
-  }
-  if (n < kMinPoints || !(sum.norm() > 0)) return std::nullopt;
-  const Eigen::Vector3d axis = sum.normalized();
-  std::vector<double> angles;
-  const std::size_t stride = std::max<std::size_t>(1, cloud.size() / kConeSample);
-  for (std::size_t i = 0; i < cloud.size(); i += stride) {
-    const Eigen::Vector3d p = cloud.points[i].cast<double>();
-    const double r = p.norm();
-    if (r > 0 && std::isfinite(r)) angles.push_back(std::acos(std::clamp(axis.dot(p / r), -1.0, 1.0)));
-  }
-  const auto q = angles.begin() + std::ptrdiff_t(kConeQuantile * double(angles.size() - 1));
-  std::nth_element(angles.begin(), q, angles.end());
-  return Cone{axis, *q, n};
-}
 
 // The cells of a square grid (side x side) inside the convex hull of the scanned ones: Return or Free.
 std::vector<FreeSpace::Ray> withinHull(const std::vector<char>& scanned, int side) {
@@ -93,20 +66,20 @@ void dropFreeBesideScanned(const std::vector<char>& scanned, int side, std::vect
 }  // namespace
 
 FreeSpace::FreeSpace(const PointCloud& cloud, double max_half_angle_deg) {
-  const std::optional<Cone> cone = coneOf(cloud);
-  if (!cone || cone->half_angle >= max_half_angle_deg * kDegToRad) return;
-  half_angle_deg_ = cone->half_angle / kDegToRad;
-  cos_half_angle_ = std::cos(cone->half_angle);
+  const DirectionCone cone = directionCone(cloud, kConeQuantile, cloud.size() / kConeSample);
+  if (cone.points < kMinPoints || cone.half_angle_rad >= max_half_angle_deg * kDegToRad) return;
+  half_angle_deg_ = cone.half_angle_rad / kDegToRad;
+  cos_half_angle_ = std::cos(cone.half_angle_rad);
   // Cells three times the points' mean spacing over the cone, so that a cell the LiDAR scanned holds points.
   const double solid_angle = 2.0 * std::numbers::pi * (1.0 - cos_half_angle_);
-  cell_deg_ = std::clamp(3.0 * std::sqrt(solid_angle / double(cone->points)) / kDegToRad, 0.2, 3.0);
+  cell_deg_ = std::clamp(3.0 * std::sqrt(solid_angle / double(cone.points)) / kDegToRad, 0.2, 3.0);
   cell_tangent_ = std::tan(cell_deg_ * kDegToRad);
-  extent_tangent_ = std::tan(cone->half_angle);
+  extent_tangent_ = std::tan(cone.half_angle_rad);
   cells_per_side_ = int(std::ceil(2.0 * extent_tangent_ / cell_tangent_));
-  const Eigen::Vector3d x_axis = cone->axis.unitOrthogonal();
+  const Eigen::Vector3d x_axis = cone.axis.unitOrthogonal();
   R_view_lidar_.row(0) = x_axis.transpose();
-  R_view_lidar_.row(1) = cone->axis.cross(x_axis).transpose();
-  R_view_lidar_.row(2) = cone->axis.transpose();
+  R_view_lidar_.row(1) = cone.axis.cross(x_axis).transpose();
+  R_view_lidar_.row(2) = cone.axis.transpose();
 
   std::vector<char> scanned(std::size_t(cells_per_side_) * cells_per_side_, 0);
   for (const auto& p : cloud.points)

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "raves/core/transform.hpp"
+#include "raves/features/direction_cone.hpp"
 #include "raves/features/image_edges.hpp"
 #include "raves/render/lidar_image.hpp"
 #include "raves/render/virtual_camera.hpp"
@@ -15,62 +16,44 @@ namespace raves {
 
 namespace {
 
-// Where the cloud lies as seen from the origin: its mean direction, how far points spread from it, and the mean
-// angular spacing between neighbouring points (from the solid angle its directions cover in 1-degree cells).
+// Where the cloud lies as seen from the origin, and the mean angular spacing between neighbouring points (from the
+// solid angle its directions cover in 1-degree cells).
 struct AngularExtent {
-  Eigen::Vector3d mean_direction = Eigen::Vector3d::UnitX();
-  double mean_resultant = 0.0;  ///< |mean of the unit directions|: near 1 for a narrow cone, near 0 all around
-  double spread_deg = 0.0;      ///< 97th percentile of the angle from the mean direction
+  DirectionCone cone;  // the 97th percentile of the angles from the mean direction, over every 16th point
   double spacing_deg = 0.0;
 };
 
 AngularExtent angularExtent(const PointCloud& cloud) {
   AngularExtent e;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  e.cone = directionCone(cloud, 0.97, 16);
+  if (e.cone.points == 0) return e;
   std::vector<char> covered(360 * 180, 0);
-  std::size_t valid = 0;
   for (const auto& p : cloud.points) {
     const double r = p.norm();
     if (!(r > 0)) continue;
     const Eigen::Vector3d u = p.cast<double>() / r;
-    sum += u;
-    ++valid;
     const int az = std::clamp(int((std::atan2(u.y(), u.x()) + std::numbers::pi) / kDegToRad), 0, 359);
     const int el = std::clamp(int((std::asin(std::clamp(u.z(), -1.0, 1.0)) + std::numbers::pi / 2) / kDegToRad), 0, 179);
     covered[el * 360 + az] = 1;
   }
-  if (valid == 0) return e;
-  e.mean_resultant = sum.norm() / double(valid);
-  if (sum.norm() > 0) e.mean_direction = sum.normalized();
   double solid_deg2 = 0.0;
   for (int el = 0; el < 180; ++el)
     for (int az = 0; az < 360; ++az)
       if (covered[el * 360 + az]) solid_deg2 += std::cos((el + 0.5 - 90.0) * kDegToRad);
-  e.spacing_deg = std::sqrt(solid_deg2 / double(valid));
-  std::vector<float> angles;
-  angles.reserve(cloud.size() / 16 + 1);
-  for (std::size_t i = 0; i < cloud.size(); i += 16) {
-    const double r = cloud.points[i].norm();
-    if (r > 0) angles.push_back(float(std::acos(std::clamp(e.mean_direction.dot(cloud.points[i].cast<double>() / r), -1.0, 1.0))));
-  }
-  if (!angles.empty()) {
-    auto q = angles.begin() + std::ptrdiff_t(0.97 * double(angles.size() - 1));
-    std::nth_element(angles.begin(), q, angles.end());
-    e.spread_deg = *q / kDegToRad;
-  }
+  e.spacing_deg = std::sqrt(solid_deg2 / double(e.cone.points));
   return e;
 }
 
 // A view holding the whole cloud at about the requested pixel size: a pinhole for a cone narrower than
 // 150 degrees, a panorama otherwise.
 VirtualCamera viewFor(const AngularExtent& extent, double pixel_deg, int max_width) {
-  const double fov_deg = 2.0 * extent.spread_deg + 4.0;
+  const double fov_deg = 2.0 * extent.cone.half_angle_rad / kDegToRad + 4.0;
   if (fov_deg < 150.0) {
     const double half = 0.5 * fov_deg * kDegToRad;
     const int width = std::clamp(int(2.0 * std::tan(half) / (pixel_deg * kDegToRad)), 64, max_width);
-    return virtualPinhole(extent.mean_direction, fov_deg, width, width);
+    return virtualPinhole(extent.cone.axis, fov_deg, width, width);
   }
-  return virtualEquirectangular(std::clamp(int(360.0 / pixel_deg), 128, 2 * max_width), extent.mean_direction);
+  return virtualEquirectangular(std::clamp(int(360.0 / pixel_deg), 128, 2 * max_width), extent.cone.axis);
 }
 
 // Depth of pixel (x, y) when its 5x5 neighbourhood is fully rendered and continuous, else 0: its depths spread
