@@ -69,11 +69,11 @@ void matchPair(const PreparedPair& pair, int pair_index, const CameraModel& work
   cv::erode(asMat(rendered.depth) > 0, covered, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(size, size)));
   cv::Mat energy;
   cv::boxFilter(lidar_gradient, energy, -1, cv::Size(size, size));
-  const int margin = r + radius, cell = 2 * r;
+  const int margin = r + radius, cell = radius <= options.narrow_round_px ? options.narrow_cell_px : 2 * r;
   const cv::Rect image_rect(0, 0, lidar_gradient.cols, lidar_gradient.rows);
-  for (int y = margin; y + margin < lidar_gradient.rows; y += cell)
-    for (int x = margin; x + margin < lidar_gradient.cols; x += cell) {
-      const cv::Rect area = cv::Rect(x - r, y - r, cell, cell) & image_rect;
+  for (int top = margin - r; top + r + margin < lidar_gradient.rows; top += cell)
+    for (int left = margin - r; left + r + margin < lidar_gradient.cols; left += cell) {
+      const cv::Rect area = cv::Rect(left, top, cell, cell) & image_rect;
       const cv::Mat mask = covered(area);
       if (cv::countNonZero(mask) == 0) continue;
       cv::Point best_in_area;
