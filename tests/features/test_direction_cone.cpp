@@ -1,6 +1,7 @@
 // The cone of a cloud's directions: its axis and the quantile of the points' angles from it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>

@@ -24,7 +24,7 @@ struct GuidedMatchingOptions {
   /// fill the rendering, and five renderings of ten million points took longer than the rest of the pipeline.
   std::size_t max_points = 600000;
   /// Patches of 2 r + 1 pixels, one per square cell: of 2 r in the wide rounds, of `narrow_cell_px` in the rounds
-  /// that search at most `narrow_round_px` away, where neighbouring patches then overlap and give three to four
+  /// that search at most `narrow_round_px` away, where neighbouring patches then overlap and give 2.5 to 5
   /// times the matches to pin the pose (dense simulated scans with no guess: 16 of 18 right instead of 15, the
   /// median 1.4 cm off instead of 1.7; held out the same 8 of 12, 7 accepted instead of 6). In the wide rounds such
   /// patches add ambiguous matches: with them there too, a held-out room ended 3.1 deg off instead of 0.06.
