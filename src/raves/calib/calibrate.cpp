@@ -132,8 +132,13 @@ Distinctness winnerDistinctness(const std::vector<VerifiedPose>& verified, const
   for (const std::size_t i : rivals) {
     const Eigen::Isometry3d& rival = verified[i + 1].refined.T_camera_lidar;
     const auto guided = guided_judge->guidedFrom(rival);
-    if (guided && rotationAngleDeg(guided->T_camera_lidar.rotation() * R_best.transpose()) > ranking.distinct_deg)
-      continue;
+    if (guided) {
+      const double confirmed_deg = rotationAngleDeg(guided->T_camera_lidar.rotation() * R_best.transpose());
+      spdlog::debug("rival basin {:.1f} deg from the winner: guided matching confirmed a pose {:.1f} deg from it on {} "
+                    "matches", rotationAngleDeg(rival.rotation() * R_best.transpose()), confirmed_deg,
+                    guided->points.points.size());
+      if (confirmed_deg > ranking.distinct_deg) continue;
+    }
     std::erase_if(others, [&](const JudgedPose& p) {
       return rotationAngleDeg(p.R_camera_lidar * rival.rotation().transpose()) <= ranking.distinct_deg;
     });
