@@ -72,6 +72,11 @@ TEST(Calibrate, SimulatedStreetRotationFromARoughGuessAndAnHonestStatus) {
   ASSERT_TRUE(r.statistics.count("initial_alignment_score"));
   EXPECT_GT(r.statistics.at("alignment_score"), r.statistics.at("initial_alignment_score"));
   for (const std::string& w : r.warnings) EXPECT_EQ(w.find("initial guess"), std::string::npos) << w;
+  // The reported deviations reach at least as far as the restart from half a degree and 3 cm away ended.
+  ASSERT_TRUE(r.covariance.has_value());
+  const Vector6d sd = r.covariance->diagonal().cwiseSqrt();
+  EXPECT_GE(sd.head<3>().norm() * kRadToDeg, r.statistics.at("restart_disagreement_deg") * (1 - 1e-9));
+  EXPECT_GE(sd.tail<3>().norm(), r.statistics.at("restart_disagreement_m") * (1 - 1e-9));
   // Whatever the status says must be true: "ok" only for a result within 1 degree and 10 cm.
   if (r.ok) {
     EXPECT_LT(rotation_error, 1.0);

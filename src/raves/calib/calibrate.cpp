@@ -308,8 +308,8 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   for (const FeatureKind kind : best.refined.kinds) ++result.feature_counts[featureKindName(kind)];
 
   // 5. Uncertainty and warnings.
-  // The Hessian's deviations are widened to what the alignment itself can tell apart (translation) and to how
-  // far the feature types disagree (both).
+  // The Hessian's deviations are widened to what the alignment itself can tell apart (translation), to how far
+  // the feature types disagree and to how far the restart ended (both).
   Eigen::Vector3d slides = indistinguishableShifts(judges.held_out_fine, best.refined.T_camera_lidar);
   // Point matches pin the centre too: it can move no farther than both kinds of evidence allow. Guided matches are
   // as precise as guided matching's inlier threshold (sub-pixel peaks: 0.67-1.12 px RMS on dense simulated scans).
@@ -326,7 +326,12 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     result.statistics[std::string("feature_type_spread_r") + "xyz"[k] + "_deg"] = spread[k] * kRadToDeg;
     result.statistics[std::string("feature_type_spread_t") + "xyz"[k] + "_m"] = spread[3 + k];
   }
-  result.covariance = widenedCovariance(best.refined.covariance, spread, slides);
+  // Where the restart ended is as far as the answer is known to repeat, whatever the Hessian says.
+  const Vector6d restart_shift =
+      (Vector6d() << logSO3(check.T_camera_lidar.rotation() * best.refined.T_camera_lidar.rotation().transpose()),
+       check.T_camera_lidar.translation() - best.refined.T_camera_lidar.translation())
+          .finished();
+  result.covariance = widenedCovariance(best.refined.covariance, spread.cwiseMax(restart_shift.cwiseAbs()), slides);
   result.warnings = weakDirectionWarnings(*result.covariance);
   // The guess is judged as the answer is: an answer aligning the held-out edges worse than the guess did is the
   // search's word against the user's, and the user should hear of it.

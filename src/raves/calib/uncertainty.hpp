@@ -14,8 +14,9 @@ struct UncertaintyThresholds {
 };
 
 /// The covariance ([rotation rad, translation m]) with each axis's deviation widened to at least `spread` (how far
-/// the feature types, refined alone, move the pose) and, for translation, to `slides` (how far the camera centre
-/// can move with about the same alignment): the Hessian alone measures the noise, not the bias.
+/// the pose moves when refined otherwise: on each feature type alone, or from a restart) and, for translation, to
+/// `slides` (how far the camera centre can move with about the same alignment): the Hessian alone measures the
+/// noise, not the bias.
 Matrix6d widenedCovariance(const Matrix6d& covariance, const Vector6d& spread, const Eigen::Vector3d& slides);
 
 /// The weakest rotation and translation eigen-directions of the covariance ([rotation rad, translation m],
