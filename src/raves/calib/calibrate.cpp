@@ -280,9 +280,14 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   const OptimisationResult check =
       guided_repeated ? repeated->refined
                       : refineWithEdges(all_edges, points, perturbLeft(final_estimate.start, nudge), refine);
-  const double disagreement_deg =
-      rotationAngleDeg(check.T_camera_lidar.rotation() * best.refined.T_camera_lidar.rotation().transpose());
-  const double disagreement_m = (check.T_camera_lidar.translation() - best.refined.T_camera_lidar.translation()).norm();
+  // Where the restart ended, per axis ([rotation rad, translation m], as the covariance): as far as the answer is
+  // known to repeat, whatever the Hessian says.
+  const Eigen::Matrix3d restart_turn =
+      check.T_camera_lidar.rotation() * best.refined.T_camera_lidar.rotation().transpose();
+  const Eigen::Vector3d restart_move = check.T_camera_lidar.translation() - best.refined.T_camera_lidar.translation();
+  const Vector6d restart_shift = (Vector6d() << logSO3(restart_turn), restart_move).finished();
+  const double disagreement_deg = rotationAngleDeg(restart_turn);
+  const double disagreement_m = restart_shift.tail<3>().norm();
   clock.lap("refine");
   result.statistics["restart_disagreement_deg"] = disagreement_deg;
   result.statistics["restart_disagreement_m"] = disagreement_m;
@@ -326,11 +331,6 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
     result.statistics[std::string("feature_type_spread_r") + "xyz"[k] + "_deg"] = spread[k] * kRadToDeg;
     result.statistics[std::string("feature_type_spread_t") + "xyz"[k] + "_m"] = spread[3 + k];
   }
-  // Where the restart ended is as far as the answer is known to repeat, whatever the Hessian says.
-  const Vector6d restart_shift =
-      (Vector6d() << logSO3(check.T_camera_lidar.rotation() * best.refined.T_camera_lidar.rotation().transpose()),
-       check.T_camera_lidar.translation() - best.refined.T_camera_lidar.translation())
-          .finished();
   result.covariance = widenedCovariance(best.refined.covariance, spread.cwiseMax(restart_shift.cwiseAbs()), slides);
   result.warnings = weakDirectionWarnings(*result.covariance);
   // The guess is judged as the answer is: an answer aligning the held-out edges worse than the guess did is the
