@@ -27,6 +27,19 @@ TEST(RotationSearch, UniformGridCoversEveryRotationWithinItsSpacing) {
   EXPECT_LT(worst, 6.0);
 }
 
+TEST(RotationSearch, GridAroundARotationIsTheWholeGridWithinItsRadiusInOrder) {
+  std::mt19937 rng(5);
+  const Eigen::Matrix3d around = randomRotation(rng);
+  const auto whole = rotationGrid(4.0);
+  std::vector<Eigen::Matrix3d> expected;
+  for (const auto& R : whole)
+    if (rotationAngleDeg(R * around.transpose()) <= 25.0) expected.push_back(R);
+  const auto ball = rotationGrid(4.0, around, 25.0);
+  ASSERT_EQ(ball.size(), expected.size());
+  EXPECT_GT(ball.size(), 100u);
+  for (std::size_t i = 0; i < ball.size(); ++i) EXPECT_EQ(ball[i], expected[i]) << i;
+}
+
 TEST(RotationSearch, DirectionAlignedFamilyHoldsTheRotationThatMapsOneDirectionOntoTheOther) {
   std::mt19937 rng(11);
   for (int k = 0; k < 20; ++k) {

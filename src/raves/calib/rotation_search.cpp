@@ -10,18 +10,23 @@
 
 namespace raves {
 
-std::vector<Eigen::Matrix3d> rotationGrid(double step_deg) {
+std::vector<Eigen::Matrix3d> rotationGrid(double step_deg, const std::optional<Eigen::Matrix3d>& around,
+                                          double radius_deg) {
   const double step = step_deg * kDegToRad;
   // A Fibonacci sphere with one direction per step^2 of solid angle, and rolls every step.
   const int directions = std::max(8, int(std::lround(4 * std::numbers::pi / (step * step))));
   const int rolls = std::max(4, int(std::lround(2 * std::numbers::pi / step)));
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  // A rotation is at least as far from `around` as its optical axis is from around's: whole rolls are skipped
+  // (a hundredth of a degree to spare, so that the test below alone decides near the bound).
+  const double min_axis_cos = around ? std::cos((radius_deg + 0.01) * kDegToRad) : -2.0;
   std::vector<Eigen::Matrix3d> grid;
-  grid.reserve(std::size_t(directions) * rolls);
+  if (!around) grid.reserve(std::size_t(directions) * rolls);
   for (int i = 0; i < directions; ++i) {
     const double z = 1.0 - 2.0 * (i + 0.5) / directions;
     const double r = std::sqrt(1.0 - z * z);
     const Eigen::Vector3d axis(r * std::cos(golden * i), r * std::sin(golden * i), z);  // optical axis, LiDAR frame
+    if (around && axis.dot(around->row(2).transpose()) < min_axis_cos) continue;
     const Eigen::Vector3d helper = std::abs(axis.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
     const Eigen::Vector3d x0 = helper.cross(axis).normalized();
     const Eigen::Vector3d y0 = axis.cross(x0);
@@ -31,7 +36,9 @@ std::vector<Eigen::Matrix3d> rotationGrid(double step_deg) {
       R_lidar_camera.col(0) = std::cos(a) * x0 + std::sin(a) * y0;
       R_lidar_camera.col(1) = axis.cross(R_lidar_camera.col(0));
       R_lidar_camera.col(2) = axis;
-      grid.push_back(R_lidar_camera.transpose());
+      const Eigen::Matrix3d R_camera_lidar = R_lidar_camera.transpose();
+      if (around && rotationAngleDeg(R_camera_lidar * around->transpose()) > radius_deg) continue;
+      grid.push_back(R_camera_lidar);
     }
   }
   return grid;
@@ -159,12 +166,17 @@ RotationCandidate searchCentre(const std::vector<std::vector<ScoredEdges>>& roun
 
 std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std::vector<const AlignmentScorer*>& scorers,
                                                const RotationSearchOptions& options) {
-  std::vector<Eigen::Matrix3d> grid = options.rotations.empty() ? rotationGrid(options.grid_step_deg) : options.rotations;
+  std::optional<Eigen::Matrix3d> around_rotation;
+  if (options.around) around_rotation = options.around->rotation();
+  std::vector<Eigen::Matrix3d> grid = options.rotations.empty()
+                                          ? rotationGrid(options.grid_step_deg, around_rotation, options.around_radius_deg)
+                                          : options.rotations;
   Eigen::Vector3d middle = Eigen::Vector3d::Zero();
   if (options.around) {
-    std::erase_if(grid, [&](const Eigen::Matrix3d& R) {
-      return rotationAngleDeg(R * options.around->rotation().transpose()) > options.around_radius_deg;
-    });
+    if (!options.rotations.empty())
+      std::erase_if(grid, [&](const Eigen::Matrix3d& R) {
+        return rotationAngleDeg(R * options.around->rotation().transpose()) > options.around_radius_deg;
+      });
     grid.push_back(options.around->rotation());
     middle = options.around->inverse().translation();
   }

@@ -41,8 +41,11 @@ std::vector<Eigen::Matrix3d> directionAlignedRotations(const std::vector<LineDir
 std::vector<Eigen::Vector3d> centreGrid(const Eigen::Vector3d& middle, double radius_m, double step_m);
 
 /// Rotations of a near-uniform grid over SO(3) with about `step_deg` spacing: optical-axis directions on a
-/// Fibonacci sphere times evenly spaced roll angles. Each maps LiDAR axes to camera axes.
-std::vector<Eigen::Matrix3d> rotationGrid(double step_deg);
+/// Fibonacci sphere times evenly spaced roll angles. Each maps LiDAR axes to camera axes. With `around`, only
+/// those within `radius_deg` of it, in the same order: the whole grid at 2 degrees holds 1.9 million rotations,
+/// a ball of 25 degrees about 8000.
+std::vector<Eigen::Matrix3d> rotationGrid(double step_deg, const std::optional<Eigen::Matrix3d>& around = std::nullopt,
+                                          double radius_deg = 180.0);
 
 /// Coarse-to-fine search. `scorers` run from coarse (few pixels, wide blur) to fine; the first scores the
 /// grid, the others polish the peaks. Returns the polished candidates, best first.
