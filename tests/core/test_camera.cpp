@@ -69,7 +69,8 @@ TEST_P(PinholeDistortion, JacobianAndUnprojection) {
 }
 
 INSTANTIATE_TEST_SUITE_P(OpenCvForms, PinholeDistortion,
-                         ::testing::Values(std::vector<double>{}, std::vector<double>{-0.28, 0.07, 0.001, -0.0005},
+                         ::testing::Values(std::vector<double>{}, std::vector<double>{0, 0, 0, 0, 0},
+                                           std::vector<double>{-0.28, 0.07, 0.001, -0.0005},
                                            std::vector<double>{-0.3, 0.1, 0.0008, 0.0004, -0.015},
                                            std::vector<double>{0.2, -0.05, 0.001, 0.0007, 0.01, 0.5, -0.02, 0.03}));
 

@@ -55,7 +55,7 @@ class PinholeCamera final : public CameraModel {
   Eigen::Matrix3d K() const;
   /// The coefficients as given (4, 5 or 8 of them; empty for none).
   const std::vector<double>& distortion() const { return distortion_; }
-  bool hasDistortion() const;
+  bool hasDistortion() const { return distorted_; }
   /// Largest normalised image radius up to which the distortion is one-to-one.
   double maxValidRadius() const { return max_radius_; }
 
@@ -67,6 +67,7 @@ class PinholeCamera final : public CameraModel {
   std::vector<double> distortion_;
   double k_[6] = {0, 0, 0, 0, 0, 0};  // k1..k6
   double p_[2] = {0, 0};
+  bool distorted_ = false;  // some coefficient is not zero
   double max_radius_;
 };
 

@@ -1,4 +1,5 @@
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -25,6 +26,7 @@ PinholeCamera::PinholeCamera(int width, int height, double fx, double fy, double
     k_[4] = distortion_[6];
     k_[5] = distortion_[7];
   }
+  distorted_ = std::any_of(distortion_.begin(), distortion_.end(), [](double d) { return d != 0.0; });
   // The radial map r -> r * radial(r^2) folds back beyond its first turning point; points past it would
   // land on the image a second time, so they are rejected. Search up to r = 10 (84 degrees off-axis).
   max_radius_ = 10.0;
@@ -39,12 +41,6 @@ PinholeCamera::PinholeCamera(int width, int height, double fx, double fy, double
       }
     }
   }
-}
-
-bool PinholeCamera::hasDistortion() const {
-  for (double d : distortion_)
-    if (d != 0.0) return true;
-  return false;
 }
 
 Eigen::Matrix3d PinholeCamera::K() const {
@@ -78,13 +74,15 @@ std::optional<Eigen::Vector2d> PinholeCamera::project(const Eigen::Vector3d& p, 
   const double iz = 1.0 / p.z();
   const Eigen::Vector2d xy(p.x() * iz, p.y() * iz);
   if (xy.squaredNorm() > max_radius_ * max_radius_) return std::nullopt;
+  // Rectified images (KITTI, nuScenes) have no distortion: the polynomial would return xy and an identity
+  // Jacobian, at a fifth of the search's time on such a pair.
   Eigen::Matrix2d Jd;
-  const Eigen::Vector2d d = distort(xy, jacobian ? &Jd : nullptr);
+  const Eigen::Vector2d d = distorted_ ? distort(xy, jacobian ? &Jd : nullptr) : xy;
   if (jacobian) {
     Matrix23d Jxy;
     Jxy << iz, 0, -xy.x() * iz, 0, iz, -xy.y() * iz;
     const Eigen::Matrix2d F = Eigen::Vector2d(fx_, fy_).asDiagonal();
-    *jacobian = F * Jd * Jxy;
+    *jacobian = distorted_ ? Matrix23d(F * Jd * Jxy) : Matrix23d(F * Jxy);
   }
   return Eigen::Vector2d(fx_ * d.x() + cx_, fy_ * d.y() + cy_);
 }
