@@ -10,6 +10,14 @@
 
 namespace raves {
 
+namespace {
+
+bool fartherThan(const Eigen::Matrix3d& R, const Eigen::Matrix3d& around, double radius_deg) {
+  return rotationAngleDeg(R * around.transpose()) > radius_deg;
+}
+
+}  // namespace
+
 std::vector<Eigen::Matrix3d> rotationGrid(double step_deg, const std::optional<Eigen::Matrix3d>& around,
                                           double radius_deg) {
   const double step = step_deg * kDegToRad;
@@ -37,7 +45,7 @@ std::vector<Eigen::Matrix3d> rotationGrid(double step_deg, const std::optional<E
       R_lidar_camera.col(1) = axis.cross(R_lidar_camera.col(0));
       R_lidar_camera.col(2) = axis;
       const Eigen::Matrix3d R_camera_lidar = R_lidar_camera.transpose();
-      if (around && rotationAngleDeg(R_camera_lidar * around->transpose()) > radius_deg) continue;
+      if (around && fartherThan(R_camera_lidar, *around, radius_deg)) continue;
       grid.push_back(R_camera_lidar);
     }
   }
@@ -175,7 +183,7 @@ std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std
   if (options.around) {
     if (!options.rotations.empty())
       std::erase_if(grid, [&](const Eigen::Matrix3d& R) {
-        return rotationAngleDeg(R * options.around->rotation().transpose()) > options.around_radius_deg;
+        return fartherThan(R, *around_rotation, options.around_radius_deg);
       });
     grid.push_back(options.around->rotation());
     middle = options.around->inverse().translation();
