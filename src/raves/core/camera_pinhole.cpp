@@ -75,7 +75,7 @@ std::optional<Eigen::Vector2d> PinholeCamera::project(const Eigen::Vector3d& p, 
   const Eigen::Vector2d xy(p.x() * iz, p.y() * iz);
   if (xy.squaredNorm() > max_radius_ * max_radius_) return std::nullopt;
   // Rectified images (KITTI, nuScenes) have no distortion: the polynomial would return xy and an identity
-  // Jacobian, at a fifth of the search's time on such a pair.
+  // Jacobian, at a tenth of the processor's time on such a pair.
   Eigen::Matrix2d Jd;
   const Eigen::Vector2d d = distorted_ ? distort(xy, jacobian ? &Jd : nullptr) : xy;
   if (jacobian) {
