@@ -99,7 +99,7 @@ double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T
   return score(edges, T, edges.size());
 }
 
-int AlignmentScorer::directionBin(Eigen::Vector2d dir) const {
+inline int AlignmentScorer::directionBin(Eigen::Vector2d dir) const {
   if (dir.y() < 0 || (dir.y() == 0 && dir.x() < 0)) dir = -dir;  // into [0, pi)
   int bin = 0;
   while (bin + 1 < kBins && bin_boundaries_[bin].x() * dir.y() - bin_boundaries_[bin].y() * dir.x() >= 0) ++bin;
@@ -122,14 +122,22 @@ EdgeCloud AlignmentScorer::mayImage(const EdgeCloud& edges, const Eigen::Vector3
 
 double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T, std::size_t point_count) const {
   if (point_count == 0) return 0.0;
+  // Through a pinhole camera, the commonest, its projection is inlined: the search scores millions of points.
+  const auto* pinhole = dynamic_cast<const PinholeCamera*>(camera_.get());
+  const double sum = pinhole ? scoreSum(*pinhole, edges, T) : scoreSum(*camera_, edges, T);
+  return sum / double(point_count);
+}
+
+template <class Camera>
+double AlignmentScorer::scoreSum(const Camera& camera, const EdgeCloud& edges, const Eigen::Isometry3d& T) const {
   const Eigen::Matrix3f R = T.rotation().cast<float>();
   const Eigen::Vector3f t = T.translation().cast<float>();
   double sum = 0.0;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const Eigen::Vector3f pc = R * edges.points[i] + t;
     if (outsideView(pc)) continue;
-    const auto px = camera_->project(pc.cast<double>());
-    if (!px || !camera_->inImage(*px)) continue;
+    const auto px = camera.project(pc.cast<double>());
+    if (!px || !camera.inImage(*px)) continue;
     const int x = int(px->x() + 0.5), y = int(px->y() + 0.5);
     if (!any_.contains(x, y)) continue;
     const Eigen::Vector3f& d = edges.directions[i];
@@ -138,7 +146,7 @@ double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T
       continue;
     }
     // The direction's image: project a second point a small step along the edge.
-    const auto px2 = camera_->project((pc + (0.02f * pc.norm()) * (R * d)).cast<double>());
+    const auto px2 = camera.project((pc + (0.02f * pc.norm()) * (R * d)).cast<double>());
     if (!px2) continue;
     const Eigen::Vector2d dir = *px2 - *px;
     if (dir.squaredNorm() < 1e-6) {  // the edge points at the camera: its image has no orientation
@@ -147,7 +155,7 @@ double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T
     }
     sum += oriented_[directionBin(dir)].at(x, y);
   }
-  return sum / double(point_count);
+  return sum;
 }
 
 double AlignmentScorer::peakContrast(const EdgeCloud& edges, const Eigen::Isometry3d& T, double offset_deg) const {

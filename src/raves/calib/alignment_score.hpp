@@ -56,6 +56,9 @@ class AlignmentScorer {
   /// The orientation bin of an image direction, floor(angle in [0, pi) / bin width), found from the boundaries it
   /// lies past, without an arctangent (a tenth of the search's time on a sweep).
   int directionBin(Eigen::Vector2d dir) const;
+  /// The sum score() divides, through `camera` (this scorer's, as its own type where it is known).
+  template <class Camera>
+  double scoreSum(const Camera& camera, const EdgeCloud& edges, const Eigen::Isometry3d& T_camera_lidar) const;
 
   std::unique_ptr<CameraModel> camera_;
   float min_cos_in_view_ = -1.0f;  // cosine of the widest angle off the optical axis that images

@@ -49,44 +49,6 @@ Eigen::Matrix3d PinholeCamera::K() const {
   return K;
 }
 
-Eigen::Vector2d PinholeCamera::distort(const Eigen::Vector2d& xy, Eigen::Matrix2d* jacobian) const {
-  const double x = xy.x(), y = xy.y();
-  const double r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
-  const double num = 1 + k_[0] * r2 + k_[1] * r4 + k_[2] * r6;
-  const double den = 1 + k_[3] * r2 + k_[4] * r4 + k_[5] * r6;
-  const double radial = num / den;
-  const Eigen::Vector2d out(x * radial + 2 * p_[0] * x * y + p_[1] * (r2 + 2 * x * x),
-                            y * radial + p_[0] * (r2 + 2 * y * y) + 2 * p_[1] * x * y);
-  if (jacobian) {
-    const double dnum = k_[0] + 2 * k_[1] * r2 + 3 * k_[2] * r4;
-    const double dden = k_[3] + 2 * k_[4] * r2 + 3 * k_[5] * r4;
-    const double dradial = (dnum * den - num * dden) / (den * den);  // d radial / d r2
-    (*jacobian)(0, 0) = radial + 2 * x * x * dradial + 2 * p_[0] * y + 6 * p_[1] * x;
-    (*jacobian)(0, 1) = 2 * x * y * dradial + 2 * p_[0] * x + 2 * p_[1] * y;
-    (*jacobian)(1, 0) = 2 * x * y * dradial + 2 * p_[0] * x + 2 * p_[1] * y;
-    (*jacobian)(1, 1) = radial + 2 * y * y * dradial + 6 * p_[0] * y + 2 * p_[1] * x;
-  }
-  return out;
-}
-
-std::optional<Eigen::Vector2d> PinholeCamera::project(const Eigen::Vector3d& p, Matrix23d* jacobian) const {
-  if (!(p.z() > 1e-9)) return std::nullopt;
-  const double iz = 1.0 / p.z();
-  const Eigen::Vector2d xy(p.x() * iz, p.y() * iz);
-  if (xy.squaredNorm() > max_radius_ * max_radius_) return std::nullopt;
-  // Rectified images (KITTI, nuScenes) have no distortion: the polynomial would return xy and an identity
-  // Jacobian, at a tenth of the processor's time on such a pair.
-  Eigen::Matrix2d Jd;
-  const Eigen::Vector2d d = distorted_ ? distort(xy, jacobian ? &Jd : nullptr) : xy;
-  if (jacobian) {
-    Matrix23d Jxy;
-    Jxy << iz, 0, -xy.x() * iz, 0, iz, -xy.y() * iz;
-    const Eigen::Matrix2d F = Eigen::Vector2d(fx_, fy_).asDiagonal();
-    *jacobian = distorted_ ? Matrix23d(F * Jd * Jxy) : Matrix23d(F * Jxy);
-  }
-  return Eigen::Vector2d(fx_ * d.x() + cx_, fy_ * d.y() + cy_);
-}
-
 std::optional<Eigen::Vector3d> PinholeCamera::unproject(const Eigen::Vector2d& pixel) const {
   const Eigen::Vector2d target((pixel.x() - cx_) / fx_, (pixel.y() - cy_) / fy_);
   Eigen::Vector2d xy = target;
