@@ -144,6 +144,10 @@ std::vector<VerifiedPose> verifyCandidates(const std::vector<RotationCandidate>&
   std::vector<VerifiedPose> verified;
   for (auto& both : per_candidate)
     for (VerifiedPose& v : both) verified.push_back(std::move(v));
+  // The guess also refined where it stands: located like a search candidate, the exact ground truth of a KITTI
+  // sweep was walked 6 deg off (the real pairs from their exact ground truth: 14 / 21 within the bounds with it, 11
+  // without; from a guess 10 deg off, the same answers).
+  if (search.initial) verified.push_back(verifyPose(fit_edges, judges, *search.initial, refinements, true));
   dropBeyondGuess(verified);
   if (verified.empty()) return verified;
   rankVerified(verified, ranking);
