@@ -3,11 +3,13 @@
 // Per case: rotation and translation error against the ground truth and the checkerboard NRE where a board is
 // in view (both by `raves-calib evaluate`), wall time and peak memory of calibrate; then a summary.
 // Usage: accuracy [--cases FILE] [--data DIR] [--short] [--no-real] [--ablation] [--guess DEG METRES]
-//                 [--guess-no-translation DEG] [--image-sweep] [--vehicle-frame X Y Z] [--work DIR]
+//                 [--guess-no-translation DEG] [--trust DEG METRES] [--image-sweep] [--vehicle-frame X Y Z]
+//                 [--work DIR]
 //   --short     the first 2 simulated cases and the first real pair (for CI)
 //   --ablation  every case twice, with and without the feature-distribution weights (the paper's ablation)
 //   --guess     calibrate from an initial guess: the ground truth turned DEG about a random axis and moved METRES
 //   --guess-no-translation  the ground truth turned DEG about a random axis, with its translation set to zero
+//   --trust     with a guess: calibrate's --initial-trust (how far the guess may be off)
 //   --image-sweep  sequences (frames=N in the case file) are calibrated on the sweep taken with the image alone,
 //                  not on their local map
 //   --vehicle-frame  every cloud moved into a frame in which the LiDAR sits at (X, Y, Z) metres, as recordings in
@@ -158,6 +160,7 @@ std::string writeExtrinsic(const Eigen::Isometry3d& T, const fs::path& path) {
 struct Guess {
   double degrees = 0.0, metres = 0.0;
   bool zero_translation = false;
+  std::string trust;  ///< calibrate's --initial-trust, "DEG,M"; empty: its default
 };
 
 // The ground truth moved by the guess offset in a direction drawn from `seed`, written as an extrinsic file.
@@ -194,7 +197,8 @@ Case inVehicleFrame(Case c, const Eigen::Vector3d& lidar_position, const fs::pat
   return c;
 }
 
-Outcome runCase(const Case& c, const fs::path& dir, bool weights, const std::optional<std::string>& initial) {
+// `initial`: calibrate's arguments for the guess (none without one).
+Outcome runCase(const Case& c, const fs::path& dir, bool weights, const std::vector<std::string>& initial) {
   Outcome o;
   o.name = c.name + (weights ? "" : " (no weights)");
   o.real = c.name.rfind("sim-", 0) != 0;
@@ -204,7 +208,7 @@ Outcome runCase(const Case& c, const fs::path& dir, bool weights, const std::opt
   args.insert(args.end(), {"--image", c.image, "--camera", c.camera, "--out", out.string()});
   args.insert(args.end(), c.calibrate_extra.begin(), c.calibrate_extra.end());
   if (!weights) args.push_back("--no-distribution-weights");
-  if (initial) args.insert(args.end(), {"--initial", *initial});
+  args.insert(args.end(), initial.begin(), initial.end());
   const ChildRun run = runChild(args, (dir / "calibrate.log").string());
   o.seconds = run.seconds;
   o.peak_mb = run.peak_mb;
@@ -289,6 +293,7 @@ int main(int argc, char** argv) {
   fs::path work = fs::temp_directory_path() / ("raves_accuracy_" + std::to_string(getpid()));
   bool short_mode = false, real = true, ablation = false, image_sweep_only = false;
   std::optional<Guess> guess;
+  std::string trust;
   std::optional<Eigen::Vector3d> vehicle_frame;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -304,15 +309,20 @@ int main(int argc, char** argv) {
       i += 2;
     } else if (a == "--guess-no-translation" && i + 1 < argc) {
       guess = Guess{std::atof(argv[++i]), 0.0, true};
+    } else if (a == "--trust" && i + 2 < argc) {
+      trust = std::string(argv[i + 1]) + "," + argv[i + 2];
+      i += 2;
     } else if (a == "--vehicle-frame" && i + 3 < argc) {
       vehicle_frame = Eigen::Vector3d(std::atof(argv[i + 1]), std::atof(argv[i + 2]), std::atof(argv[i + 3]));
       i += 3;
     } else {
       std::fprintf(stderr, "usage: accuracy [--cases FILE] [--data DIR] [--short] [--no-real] [--ablation] [--guess DEG METRES] "
-                           "[--guess-no-translation DEG] [--image-sweep] [--vehicle-frame X Y Z] [--work DIR]\n");
+                           "[--guess-no-translation DEG] [--trust DEG METRES] [--image-sweep] [--vehicle-frame X Y Z] "
+                           "[--work DIR]\n");
       return 2;
     }
   }
+  if (guess) guess->trust = trust;
   std::ifstream in(cases_file);
   if (!in) {
     std::fprintf(stderr, "accuracy: cannot read %s\n", cases_file.string().c_str());
@@ -345,6 +355,7 @@ int main(int argc, char** argv) {
   }
   if (guess && guess->zero_translation) std::printf("initial guess: ground truth %.1f deg off, translation 0\n", guess->degrees);
   else if (guess) std::printf("initial guess: ground truth %.1f deg and %.2f m off\n", guess->degrees, guess->metres);
+  if (guess && !trust.empty()) std::printf("trusted to %s (deg, m)\n", trust.c_str());
   std::printf("%-46s %8s %9s %7s %7s %7s %7s %8s  %s\n", "case", "rot_deg", "trans_cm", "sd_deg", "sd_cm", "nre_px",
               "time_s", "peak_MB",
               "status");
@@ -352,8 +363,9 @@ int main(int argc, char** argv) {
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const fs::path dir = work / ("run_" + std::to_string(k));
     fs::create_directories(dir);
-    std::optional<std::string> initial;
-    if (guess) initial = writeGuess(cases[k], *guess, unsigned(k + 1), dir);
+    std::vector<std::string> initial;
+    if (guess) initial = {"--initial", writeGuess(cases[k], *guess, unsigned(k + 1), dir)};
+    if (guess && !guess->trust.empty()) initial.insert(initial.end(), {"--initial-trust", guess->trust});
     const Outcome o = runCase(cases[k], dir, true, initial);
     printRow(o);
     weighted.push_back(o);

@@ -39,6 +39,7 @@ struct CalibrateArgs {
   int threads = 0, image_sweep = -1, max_working_width = CalibrationOptions{}.max_working_width_px;
   double min_range = 0.5, max_range = 120.0;
   std::vector<double> lidar_position;
+  std::vector<double> initial_trust{CalibrationOptions{}.initial_radius_deg, CalibrationOptions{}.initial_trust_m};
   BagInputOptions bag;
 };
 
@@ -88,7 +89,10 @@ ImageU8 loadImage(const std::string& path, const CalibrateArgs& args, std::uniqu
 void writeInputs(const std::filesystem::path& path, const CalibrateArgs& args) {
   nlohmann::json j{{"clouds", args.clouds}, {"image", args.image}, {"camera", args.camera}};
   if (!args.pairs.empty()) j["pairs"] = args.pairs;
-  if (!args.initial.empty()) j["initial"] = args.initial;
+  if (!args.initial.empty()) {
+    j["initial"] = args.initial;
+    j["initial_trust_deg_m"] = args.initial_trust;
+  }
   if (!args.lidar_position.empty()) j["lidar_position_m"] = args.lidar_position;
   j["distribution_weights"] = !args.no_distribution_weights;
   j["matcher"] = args.matcher;
@@ -130,6 +134,8 @@ void run(const CalibrateArgs& args) {
   std::optional<tbb::global_control> threads;
   if (args.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, args.threads);
   const std::shared_ptr<const Matcher> matcher = matcherByName(args.matcher, args.xfeat_model);
+  if (!(args.initial_trust[0] > 0.0 && args.initial_trust[0] <= 180.0 && args.initial_trust[1] > 0.0))
+    throw InputError("--initial-trust", "expected DEG,M with 0 < DEG <= 180 and M > 0");
 
   std::vector<View> views;
   std::unique_ptr<CameraModel> camera;
@@ -163,6 +169,8 @@ void run(const CalibrateArgs& args) {
   options.max_working_width_px = args.max_working_width;
   options.matcher = matcher;
   if (!args.initial.empty()) options.initial = readExtrinsic(args.initial);
+  options.initial_radius_deg = args.initial_trust[0];
+  options.initial_trust_m = args.initial_trust[1];
   if (!args.lidar_position.empty())
     options.lidar_position = Eigen::Vector3d(args.lidar_position[0], args.lidar_position[1], args.lidar_position[2]);
   for (const View& view : views)
@@ -230,7 +238,15 @@ void addCalibrateCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output directory for calibration.json/.yaml, overlays, heat map, coloured cloud")
       ->required();
   cmd->add_option("--initial", args->initial,
-                  "Optional rough guess of T_camera_lidar (any extrinsic file); trusted only to about 20 degrees");
+                  "Optional rough guess of T_camera_lidar (any extrinsic file); trusted only as far as --initial-trust");
+  cmd->add_option("--initial-trust", args->initial_trust,
+                  "DEG,M: how far --initial may be off, in degrees of rotation and metres of camera centre; the "
+                  "search looks that far around it and an answer beyond is a failure. Closer than the default suits "
+                  "a calibration re-checked after a small change, e.g. 3,0.2")
+      ->expected(2)
+      ->delimiter(',')
+      ->capture_default_str()
+      ->needs("--initial");
   cmd->add_flag("--no-distribution-weights", args->no_distribution_weights,
                 "Weigh every feature equally (turns off the feature-distribution weighting; for ablation)");
   cmd->add_option("--matcher", args->matcher,

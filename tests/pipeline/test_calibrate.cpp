@@ -235,3 +235,26 @@ TEST(Calibrate, AGivenLidarPositionPlacesASolidStateCloudInAVehicleFrame) {
   EXPECT_LT(centre_error, 0.05);
   EXPECT_NEAR(r.statistics.at("lidar_origin_x_m"), 2.1, 1e-9);
 }
+
+// A calibration re-checked after a small change: the guess is 1 deg and 5 cm off and trusted to 3 deg and 20 cm;
+// the search looks no farther and the answer stays within that ball.
+TEST(Calibrate, AGuessTrustedCloselyKeepsTheAnswerNearIt) {
+  const sim::SimulatedCase c = simulatedStreet();
+  Eigen::Isometry3d guess = c.T_camera_lidar;
+  guess.linear() = expSO3(Eigen::Vector3d(0.3, -1, 0.6).normalized() * kDegToRad) * guess.rotation();
+  const Eigen::Vector3d centre = c.T_camera_lidar.inverse().translation() + Eigen::Vector3d(0.03, 0.03, -0.03) * 0.96;
+  guess.translation() = -(guess.linear() * centre);
+  CalibrationOptions options;
+  options.initial = guess;
+  options.initial_radius_deg = 3.0;
+  options.initial_trust_m = 0.2;
+  const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera, options);
+  const auto [rotation_error, centre_error] = errors(r, c.T_camera_lidar);
+  const auto [from_guess_deg, from_guess_m] = errors(r, guess);
+  std::printf("street from a guess 1 deg / 5 cm off, trusted to 3 deg / 20 cm: %.3f deg, %.1f cm (%s)\n",
+              rotation_error, 100 * centre_error, r.ok ? "ok" : r.failure_reason.c_str());
+  EXPECT_LE(from_guess_deg, 3.0);
+  EXPECT_LE(from_guess_m, 0.2);
+  EXPECT_LT(rotation_error, 0.5);
+  EXPECT_LT(centre_error, 0.05);
+}

@@ -194,6 +194,8 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   FirstEstimateOptions search;
   search.initial = options.initial;
   search.initial_radius_deg = options.initial_radius_deg;
+  search.initial_trust_m = options.initial_trust_m;
+  search.initial_centre_radius_m = std::min(search.initial_centre_radius_m, options.initial_trust_m);
   const std::vector<std::vector<RotationCandidate>> per_search =
       searchEveryPair(evidence, search, [&](double done) { progress("search", done); });
   const std::vector<RotationCandidate> candidates = interleaved(per_search);

@@ -19,9 +19,13 @@
 namespace raves {
 
 struct CalibrationOptions {
-  /// A rough guess (e.g. from CAD); trusted to within `initial_radius_deg` and 1 m, no more.
+  /// A rough guess (e.g. from CAD); trusted to within `initial_radius_deg` of rotation and `initial_trust_m` of
+  /// camera centre, no more: the search looks that far around it and an answer beyond is a failure. The defaults
+  /// leave a margin over the 20 degrees and 1 m a drawing or a tape measure gives; a calibration re-checked after a
+  /// small change may be trusted closer.
   std::optional<Eigen::Isometry3d> initial;
   double initial_radius_deg = 25.0;
+  double initial_trust_m = 1.0;
   /// Where the LiDAR sits in the clouds' frame, for clouds stored in another frame (a vehicle's); the search
   /// and the LiDAR's own views look from there and the result stays in the clouds' frame. Unset: found from a
   /// spinning LiDAR's rings (sensor_origin.hpp), else the origin.
