@@ -160,7 +160,6 @@ std::string writeExtrinsic(const Eigen::Isometry3d& T, const fs::path& path) {
 struct Guess {
   double degrees = 0.0, metres = 0.0;
   bool zero_translation = false;
-  std::string trust;  ///< calibrate's --initial-trust, "DEG,M"; empty: its default
 };
 
 // The ground truth moved by the guess offset in a direction drawn from `seed`, written as an extrinsic file.
@@ -293,7 +292,7 @@ int main(int argc, char** argv) {
   fs::path work = fs::temp_directory_path() / ("raves_accuracy_" + std::to_string(getpid()));
   bool short_mode = false, real = true, ablation = false, image_sweep_only = false;
   std::optional<Guess> guess;
-  std::string trust;
+  std::string trust;  // calibrate's --initial-trust, "DEG,M"; empty: its default
   std::optional<Eigen::Vector3d> vehicle_frame;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -322,7 +321,6 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (guess) guess->trust = trust;
   std::ifstream in(cases_file);
   if (!in) {
     std::fprintf(stderr, "accuracy: cannot read %s\n", cases_file.string().c_str());
@@ -365,7 +363,7 @@ int main(int argc, char** argv) {
     fs::create_directories(dir);
     std::vector<std::string> initial;
     if (guess) initial = {"--initial", writeGuess(cases[k], *guess, unsigned(k + 1), dir)};
-    if (guess && !guess->trust.empty()) initial.insert(initial.end(), {"--initial-trust", guess->trust});
+    if (guess && !trust.empty()) initial.insert(initial.end(), {"--initial-trust", trust});
     const Outcome o = runCase(cases[k], dir, true, initial);
     printRow(o);
     weighted.push_back(o);

@@ -26,10 +26,9 @@ TEST(CalibrateCli, AnUnknownMatcherIsAOneLineErrorBeforeAnyInputIsRead) {
 TEST(CalibrateCli, AGuessTrustOutOfRangeIsAOneLineErrorBeforeAnyInputIsRead) {
   const auto dir = test::scratchDir();
   std::ofstream(dir / "empty.png").put('x');
-  std::ofstream(dir / "guess.json").put('x');  // exists, as --initial requires; never read
   const std::string inputs = "calibrate --cloud " + (dir / "absent.pcd").string() + " --image " +
                              (dir / "empty.png").string() + " --camera " + (dir / "absent.yaml").string() + " --out " +
-                             (dir / "out").string() + " --initial " + (dir / "guess.json").string();
+                             (dir / "out").string() + " --initial " + (dir / "absent.json").string();
   for (const char* trust : {"0,0.2", "200,0.2", "3,-1"}) {
     const auto run = test::runCli(inputs + " --initial-trust " + trust);
     EXPECT_NE(run.exit_code, 0) << trust;

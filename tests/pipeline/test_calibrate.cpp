@@ -242,7 +242,7 @@ TEST(Calibrate, AGuessTrustedCloselyKeepsTheAnswerNearIt) {
   const sim::SimulatedCase c = simulatedStreet();
   Eigen::Isometry3d guess = c.T_camera_lidar;
   guess.linear() = expSO3(Eigen::Vector3d(0.3, -1, 0.6).normalized() * kDegToRad) * guess.rotation();
-  const Eigen::Vector3d centre = c.T_camera_lidar.inverse().translation() + Eigen::Vector3d(0.03, 0.03, -0.03) * 0.96;
+  const Eigen::Vector3d centre = c.T_camera_lidar.inverse().translation() + Eigen::Vector3d(1, 1, -1).normalized() * 0.05;
   guess.translation() = -(guess.linear() * centre);
   CalibrationOptions options;
   options.initial = guess;
