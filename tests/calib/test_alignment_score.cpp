@@ -92,9 +92,8 @@ ImageEdges grid() {
   return edges;
 }
 
-TEST(AlignmentScore, ThePointsThatMayImageScoreExactlyAsAllDoAtEveryRollAboutTheAxis) {
-  const AlignmentScorer scorer(grid(), pinhole(), 1.0, 2.0);
-  std::mt19937 rng(3);
+// 20000 edge points all around, two in three with a direction.
+EdgeCloud pointsAllAround(std::mt19937& rng) {
   std::normal_distribution<float> normal;
   std::uniform_real_distribution<float> range(1.0f, 30.0f);
   EdgeCloud all;
@@ -104,25 +103,59 @@ TEST(AlignmentScore, ThePointsThatMayImageScoreExactlyAsAllDoAtEveryRollAboutThe
     const Eigen::Vector3f direction = Eigen::Vector3f(normal(rng), normal(rng), normal(rng)).normalized();
     all.directions.push_back(i % 3 ? direction : Eigen::Vector3f::Zero());
   }
+  return all;
+}
+
+// For five random optical axes and two camera centres: the points that may image along the axis, twelve rolls
+// about it (T_camera_lidar's rotations) and each roll's score over all the points.
+template <class Check>
+void forRollsAboutRandomAxes(const AlignmentScorer& scorer, Check check) {
+  std::mt19937 rng(3);
+  const EdgeCloud all = pointsAllAround(rng);
+  std::normal_distribution<double> normal;
   const std::vector<Eigen::Vector3d> centres{Eigen::Vector3d::Zero(), Eigen::Vector3d(0.4, -0.3, 0.2)};
   for (int k = 0; k < 5; ++k) {
     const Eigen::Vector3d axis = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
     for (const Eigen::Vector3d& centre : centres) {
       const EdgeCloud in_view = scorer.mayImage(all, axis, centre);
-      EXPECT_LT(in_view.size(), all.size() / 3);  // a 77 x 62 degree view sees a small part of the sphere
+      std::vector<Eigen::Matrix3d> rolls;
+      std::vector<double> every;
       for (int roll = 0; roll < 12; ++roll) {
         const Eigen::Matrix3d R_lidar_camera =
             Eigen::AngleAxisd(roll * 0.5, axis).toRotationMatrix() *
             Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+        rolls.push_back(R_lidar_camera.transpose());
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.linear() = R_lidar_camera.transpose();
+        T.linear() = rolls.back();
         T.translation() = -(T.linear() * centre);
-        const double every = scorer.score(all, T);
-        EXPECT_NE(every, 0.0);
-        EXPECT_EQ(scorer.score(in_view, T, all.size()), every);
+        every.push_back(scorer.score(all, T));
+        EXPECT_NE(every.back(), 0.0);
       }
+      check(all, in_view, scorer.scoreRolls(in_view, rolls, centre, all.size()), every);
     }
   }
+}
+
+TEST(AlignmentScore, ThePointsThatMayImageScoreExactlyAsAllDoAtEveryRollAboutTheAxis) {
+  const AlignmentScorer scorer(grid(), pinhole(), 1.0, 2.0);
+  forRollsAboutRandomAxes(scorer, [](const EdgeCloud& all, const EdgeCloud& in_view, const std::vector<double>& rolls,
+                                     const std::vector<double>& every) {
+    EXPECT_LT(in_view.size(), all.size() / 3);  // a 77 x 62 degree view sees a small part of the sphere
+    ASSERT_EQ(rolls.size(), every.size());
+    for (std::size_t k = 0; k < rolls.size(); ++k) EXPECT_EQ(rolls[k], every[k]);
+  });
+}
+
+TEST(AlignmentScore, AFisheyesRollsScoreAsEachAloneWithTheAngleOffTheAxisFoundOnce) {
+  const FisheyeCamera fisheye(1000, 1000, 300, 300, 500, 500, {0.02, -0.01, 0.003, -0.0005});
+  const AlignmentScorer scorer(grid(), fisheye, 1.0, 2.0);
+  forRollsAboutRandomAxes(scorer, [](const EdgeCloud& all, const EdgeCloud& in_view, const std::vector<double>& rolls,
+                                     const std::vector<double>& every) {
+    EXPECT_GT(in_view.size(), all.size() / 3);  // 135 degrees off the axis in the corners
+    ASSERT_EQ(rolls.size(), every.size());
+    // The same sums but for rounding, which may move a point or two into the next pixel.
+    for (std::size_t k = 0; k < rolls.size(); ++k) EXPECT_NEAR(rolls[k], every[k], 3.0 / double(all.size()));
+  });
 }
 
 }  // namespace

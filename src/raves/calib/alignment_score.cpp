@@ -122,10 +122,28 @@ EdgeCloud AlignmentScorer::mayImage(const EdgeCloud& edges, const Eigen::Vector3
 
 double AlignmentScorer::score(const EdgeCloud& edges, const Eigen::Isometry3d& T, std::size_t point_count) const {
   if (point_count == 0) return 0.0;
-  // Through a pinhole camera, the commonest, its projection is inlined: the search scores millions of points.
-  const auto* pinhole = dynamic_cast<const PinholeCamera*>(camera_.get());
-  const double sum = pinhole ? scoreSum(*pinhole, edges, T) : scoreSum(*camera_, edges, T);
+  // Through a known model its projection is inlined: the search and the verification score millions of points.
+  double sum;
+  if (const auto* pinhole = dynamic_cast<const PinholeCamera*>(camera_.get()))
+    sum = scoreSum(*pinhole, edges, T);
+  else if (const auto* fisheye = dynamic_cast<const FisheyeCamera*>(camera_.get()))
+    sum = scoreSum(*fisheye, edges, T);
+  else
+    sum = scoreSum(*camera_, edges, T);
   return sum / double(point_count);
+}
+
+template <class StepPixel>
+double AlignmentScorer::pointSum(const std::optional<Eigen::Vector2d>& px, bool directed, StepPixel step_pixel) const {
+  if (!px || !camera_->inImage(*px)) return 0.0;
+  const int x = int(px->x() + 0.5), y = int(px->y() + 0.5);
+  if (!any_.contains(x, y)) return 0.0;
+  if (!directed) return any_.at(x, y);
+  const std::optional<Eigen::Vector2d> px2 = step_pixel();
+  if (!px2) return 0.0;
+  const Eigen::Vector2d dir = *px2 - *px;
+  if (dir.squaredNorm() < 1e-6) return any_.at(x, y);  // the edge points at the camera: its image has no orientation
+  return oriented_[directionBin(dir)].at(x, y);
 }
 
 template <class Camera>
@@ -136,26 +154,65 @@ double AlignmentScorer::scoreSum(const Camera& camera, const EdgeCloud& edges, c
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const Eigen::Vector3f pc = R * edges.points[i] + t;
     if (outsideView(pc)) continue;
-    const auto px = camera.project(pc.cast<double>());
-    if (!px || !camera.inImage(*px)) continue;
-    const int x = int(px->x() + 0.5), y = int(px->y() + 0.5);
-    if (!any_.contains(x, y)) continue;
     const Eigen::Vector3f& d = edges.directions[i];
-    if (d.squaredNorm() < 0.25f) {
-      sum += any_.at(x, y);
-      continue;
-    }
     // The direction's image: project a second point a small step along the edge.
-    const auto px2 = camera.project((pc + (0.02f * pc.norm()) * (R * d)).cast<double>());
-    if (!px2) continue;
-    const Eigen::Vector2d dir = *px2 - *px;
-    if (dir.squaredNorm() < 1e-6) {  // the edge points at the camera: its image has no orientation
-      sum += any_.at(x, y);
-      continue;
-    }
-    sum += oriented_[directionBin(dir)].at(x, y);
+    sum += pointSum(camera.project(pc.cast<double>()), d.squaredNorm() >= 0.25f,
+                    [&] { return camera.project((pc + (0.02f * pc.norm()) * (R * d)).cast<double>()); });
   }
   return sum;
+}
+
+std::vector<double> AlignmentScorer::scoreRolls(const EdgeCloud& in_view, std::span<const Eigen::Matrix3d> rotations,
+                                                const Eigen::Vector3d& centre, std::size_t point_count) const {
+  if (const auto* fisheye = dynamic_cast<const FisheyeCamera*>(camera_.get()); fisheye && point_count > 0)
+    return fisheyeRolls(*fisheye, in_view, rotations, centre, point_count);
+  std::vector<double> scores;
+  for (const Eigen::Matrix3d& R : rotations) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = R;
+    T.translation() = -(R * centre);
+    scores.push_back(score(in_view, T, point_count));
+  }
+  return scores;
+}
+
+std::vector<double> AlignmentScorer::fisheyeRolls(const FisheyeCamera& camera, const EdgeCloud& in_view,
+                                                  std::span<const Eigen::Matrix3d> rotations,
+                                                  const Eigen::Vector3d& centre, std::size_t point_count) const {
+  // Each point's (and its step's) off-axis scale, from the first rotation: the rolls share the axis.
+  struct OffAxis {
+    std::optional<double> point, step;
+  };
+  std::vector<OffAxis> off_axis(in_view.size());
+  const Eigen::Vector3f c = centre.cast<float>();
+  {
+    const Eigen::Matrix3f R = rotations.front().cast<float>();
+    for (std::size_t i = 0; i < in_view.size(); ++i) {
+      const Eigen::Vector3f pc = R * (in_view.points[i] - c);
+      if (outsideView(pc)) continue;
+      off_axis[i].point = camera.offAxisScale(pc.head<2>().norm(), pc.z());
+      const Eigen::Vector3f q = pc + (0.02f * pc.norm()) * (R * in_view.directions[i]);
+      off_axis[i].step = camera.offAxisScale(q.head<2>().norm(), q.z());
+    }
+  }
+  std::vector<double> scores;
+  for (const Eigen::Matrix3d& rotation : rotations) {
+    const Eigen::Matrix3f R = rotation.cast<float>();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < in_view.size(); ++i) {
+      if (!off_axis[i].point) continue;
+      const Eigen::Vector3f pc = R * (in_view.points[i] - c);
+      const Eigen::Vector3f& d = in_view.directions[i];
+      sum += pointSum(camera.pixel(*off_axis[i].point, pc.x(), pc.y()), d.squaredNorm() >= 0.25f,
+                      [&]() -> std::optional<Eigen::Vector2d> {
+                        if (!off_axis[i].step) return std::nullopt;
+                        const Eigen::Vector3f q = pc + (0.02f * pc.norm()) * (R * d);
+                        return camera.pixel(*off_axis[i].step, q.x(), q.y());
+                      });
+    }
+    scores.push_back(sum / double(point_count));
+  }
+  return scores;
 }
 
 double AlignmentScorer::peakContrast(const EdgeCloud& edges, const Eigen::Isometry3d& T, double offset_deg) const {

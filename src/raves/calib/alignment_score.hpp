@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "raves/core/camera.hpp"
@@ -39,6 +41,12 @@ class AlignmentScorer {
   /// frame), whatever its roll about that axis: those within a cone a degree wider than the one the image sees.
   /// Rotations that share an optical axis (a grid's rolls) score them instead of every point.
   EdgeCloud mayImage(const EdgeCloud& edges, const Eigen::Vector3d& axis, const Eigen::Vector3d& centre) const;
+  /// The scores of `rotations` (T_camera_lidar's, sharing one optical axis: a grid's rolls about it) from the
+  /// camera centre `centre` (LiDAR frame), as score(in_view, T, point_count) gives each. Through a fisheye, whose
+  /// projection turns on the angle off the axis (a quarter of the search's time in its arctangent), that angle's
+  /// part is found once per point for all the rolls.
+  std::vector<double> scoreRolls(const EdgeCloud& in_view, std::span<const Eigen::Matrix3d> rotations,
+                                 const Eigen::Vector3d& centre, std::size_t point_count) const;
   /// How sharply the score peaks at T: the score at T less the mean score at rotations `offset_deg` away
   /// (about each camera axis, both ways), over the score at T. Near 1 for a true alignment, which is lost a
   /// degree away; near 0 for a pose that only sits on texture, where any nearby pose scores as well.
@@ -59,6 +67,13 @@ class AlignmentScorer {
   /// The sum score() divides, through `camera` (this scorer's, as its own type where it is known).
   template <class Camera>
   double scoreSum(const Camera& camera, const EdgeCloud& edges, const Eigen::Isometry3d& T_camera_lidar) const;
+  /// One point's share of the sum, from its pixel; `step_pixel()` gives the pixel of a small step along its
+  /// direction (asked only for a point with one that lands in a map).
+  template <class StepPixel>
+  double pointSum(const std::optional<Eigen::Vector2d>& pixel, bool directed, StepPixel step_pixel) const;
+  std::vector<double> fisheyeRolls(const FisheyeCamera& camera, const EdgeCloud& in_view,
+                                   std::span<const Eigen::Matrix3d> rotations, const Eigen::Vector3d& centre,
+                                   std::size_t point_count) const;
 
   std::unique_ptr<CameraModel> camera_;
   float min_cos_in_view_ = -1.0f;  // cosine of the widest angle off the optical axis that images

@@ -203,13 +203,15 @@ std::vector<RotationCandidate> searchRotations(const EdgeCloud& edges, const std
     const bool shared = end - begin > 1;  // a lone rotation gains nothing from the selection
     for (const Eigen::Vector3d& c : centres) {
       const EdgeCloud in_view = shared ? scorer.mayImage(edges, grid[begin].row(2).transpose(), c) : EdgeCloud{};
-      const EdgeCloud& scored_points = shared ? in_view : edges;
+      const std::vector<double> scores = scorer.scoreRolls(shared ? in_view : edges,
+                                                           std::span(grid).subspan(begin, end - begin), c, edges.size());
       for (std::size_t i = begin; i < end; ++i) {
-        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.linear() = grid[i];
-        T.translation() = -(grid[i] * c);
-        const double s = scorer.score(scored_points, T, edges.size());
-        if (s > scored[i].score || &c == &centres.front()) scored[i] = {T, s};
+        const double s = scores[i - begin];
+        if (s > scored[i].score || &c == &centres.front()) {
+          scored[i].T_camera_lidar.linear() = grid[i];
+          scored[i].T_camera_lidar.translation() = -(grid[i] * c);
+          scored[i].score = s;
+        }
       }
     }
   });

@@ -2,6 +2,7 @@
 // Camera models: projection of camera-frame points (x right, y down, z forward) to pixels, unprojection to unit
 // bearings, and the analytic 2x3 Jacobian of the pixel with respect to the camera-frame point.
 #include <Eigen/Core>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -128,12 +129,33 @@ class FisheyeCamera final : public CameraModel {
   const std::vector<double>& distortion() const { return k_; }
   double maxTheta() const { return max_theta_; }
 
+  /// The factor s of a camera-frame point (x, y, z) at `rho` = |(x, y)| off the axis, whose pixel is
+  /// pixel(s, x, y); nothing beyond the model's reach. It depends on the angle off the axis alone, which every
+  /// roll about the axis keeps.
+  std::optional<double> offAxisScale(double rho, double z) const;
+  Eigen::Vector2d pixel(double scale, double x, double y) const {
+    return {fx_ * scale * x + cx_, fy_ * scale * y + cy_};
+  }
+
  private:
   double thetaD(double theta, double* derivative = nullptr) const;
   double fx_, fy_, cx_, cy_;
   std::vector<double> k_;
   double max_theta_;
 };
+
+inline double FisheyeCamera::thetaD(double theta, double* derivative) const {
+  const double t2 = theta * theta, t4 = t2 * t2, t6 = t4 * t2, t8 = t4 * t4;
+  if (derivative) *derivative = 1 + 3 * k_[0] * t2 + 5 * k_[1] * t4 + 7 * k_[2] * t6 + 9 * k_[3] * t8;
+  return theta * (1 + k_[0] * t2 + k_[1] * t4 + k_[2] * t6 + k_[3] * t8);
+}
+
+inline std::optional<double> FisheyeCamera::offAxisScale(double rho, double z) const {
+  const double theta = std::atan2(rho, z);
+  if (theta > max_theta_ || (rho == 0 && z <= 0)) return std::nullopt;
+  // On the axis theta_d / rho -> 1 / z, the pinhole limit.
+  return rho < 1e-9 * std::abs(z) ? 1.0 / z : thetaD(theta) / rho;
+}
 
 /// Equirectangular (360 x 180 degrees): u grows with longitude atan2(x, z), v with latitude asin(y / |p|).
 class EquirectangularCamera final : public CameraModel {

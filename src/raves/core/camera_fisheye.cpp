@@ -25,12 +25,6 @@ FisheyeCamera::FisheyeCamera(int width, int height, double fx, double fy, double
   if (max_theta_rad > 0.0) max_theta_ = std::min(max_theta_, max_theta_rad);
 }
 
-double FisheyeCamera::thetaD(double theta, double* derivative) const {
-  const double t2 = theta * theta, t4 = t2 * t2, t6 = t4 * t2, t8 = t4 * t4;
-  if (derivative) *derivative = 1 + 3 * k_[0] * t2 + 5 * k_[1] * t4 + 7 * k_[2] * t6 + 9 * k_[3] * t8;
-  return theta * (1 + k_[0] * t2 + k_[1] * t4 + k_[2] * t6 + k_[3] * t8);
-}
-
 Eigen::Matrix3d FisheyeCamera::K() const {
   Eigen::Matrix3d K;
   K << fx_, 0, cx_, 0, fy_, cy_, 0, 0, 1;
