@@ -99,7 +99,7 @@ std::vector<MatchedEvidence> matchEveryPair(const std::vector<std::unique_ptr<Pa
                                             const Matcher& matcher, const FirstEstimateOptions& search) {
   constexpr double kMaxMatchedCentreM = 3.0;
   auto plausible = [&](const RotationCandidate& c) {
-    return search.initial ? allowedByGuess(c.T_camera_lidar, search)
+    return search.initial ? allowedByGuess(c.T_camera_lidar, search, kUnverifiedGuessSlack)
                           : c.T_camera_lidar.inverse().translation().norm() <= kMaxMatchedCentreM;
   };
   std::vector<MatchedEvidence> matched(pairs.size());

@@ -64,11 +64,11 @@ SearchScorers::SearchScorers(const ImageEdges& image_edges, const CameraModel& c
       middle(scorer(image_edges, camera, 960.0, 0.6)),
       fine(scorer(image_edges, camera, 1600.0, 0.25)) {}
 
-bool allowedByGuess(const Eigen::Isometry3d& T, const FirstEstimateOptions& options) {
+bool allowedByGuess(const Eigen::Isometry3d& T, const FirstEstimateOptions& options, double slack) {
   if (!options.initial) return true;
   const Eigen::Isometry3d& guess = *options.initial;
-  return rotationAngleDeg(T.rotation() * guess.rotation().transpose()) <= options.initial_radius_deg &&
-         (T.inverse().translation() - guess.inverse().translation()).norm() <= options.initial_trust_m;
+  return rotationAngleDeg(T.rotation() * guess.rotation().transpose()) <= slack * options.initial_radius_deg &&
+         (T.inverse().translation() - guess.inverse().translation()).norm() <= slack * options.initial_trust_m;
 }
 
 std::vector<RotationCandidate> findFirstEstimates(const EdgeCloud& lidar_edges,
@@ -80,7 +80,9 @@ std::vector<RotationCandidate> findFirstEstimates(const EdgeCloud& lidar_edges,
     // The search with no prior finds rotations the finer search around the guess can miss (measured on
     // simulated rooms); only its candidates the guess allows stay.
     const Eigen::Isometry3d& guess = *options.initial;
-    std::erase_if(candidates, [&](const RotationCandidate& c) { return !allowedByGuess(c.T_camera_lidar, options); });
+    std::erase_if(candidates, [&](const RotationCandidate& c) {
+      return !allowedByGuess(c.T_camera_lidar, options, kUnverifiedGuessSlack);
+    });
     const auto near = searchBoth(lidar_edges, image_directions, scorers.coarse_near_guess, scorers, guess, options);
     candidates.insert(candidates.end(), near.begin(), near.end());
   }

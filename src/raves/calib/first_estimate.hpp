@@ -33,8 +33,14 @@ struct SearchScorers {
   AlignmentScorer coarse, coarse_near_guess, middle, fine;
 };
 
-/// Whether a candidate lies within what the guess is trusted to (always, with no guess).
-bool allowedByGuess(const Eigen::Isometry3d& T_camera_lidar, const FirstEstimateOptions& options);
+/// Whether a candidate lies within what the guess is trusted to (always, with no guess), that trust widened by
+/// the factor `slack`.
+bool allowedByGuess(const Eigen::Isometry3d& T_camera_lidar, const FirstEstimateOptions& options, double slack = 1.0);
+
+/// How much farther than the guess's trust a candidate may lie before it is verified: a search peak or a pose
+/// from matches still moves by degrees and decimetres when verified, and only where it ends is bounded (a
+/// simulated dense scan's right candidate 20 deg from its guess was dropped at the bound itself).
+inline constexpr double kUnverifiedGuessSlack = 1.4;
 
 /// Candidates, best first; the guess (when given) is among them. `image_directions` are the image's vanishing
 /// directions (camera frame).
