@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "raves/calib/first_estimate.hpp"
 #include "raves/calib/rotation_search.hpp"
 #include "raves/core/transform.hpp"
 
@@ -60,6 +61,33 @@ TEST(RotationSearch, CentreGridHoldsTheMiddleAndStaysInsideTheRadius) {
   EXPECT_EQ(centres.size(), 33u);  // 1 + 6 + 12 + 8 + 6 grid points within 0.5 m
   for (const auto& c : centres) EXPECT_LE((c - middle).norm(), 0.5 + 1e-9);
   EXPECT_EQ(centreGrid(middle, 0.0, 0.25).size(), 1u);
+}
+
+
+TEST(FirstEstimate, AnUnverifiedCandidateMayLieBeyondTheGuessTrustOnlyWithinTheSlack) {
+  FirstEstimateOptions options;
+  EXPECT_TRUE(allowedByGuess(Eigen::Isometry3d::Identity(), options));  // no guess: everything
+  options.initial = Eigen::Isometry3d::Identity();
+  options.initial_radius_deg = 25.0;
+  options.initial_trust_m = 1.0;
+  auto turned = [](double deg) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::AngleAxisd(deg * kDegToRad, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    return T;
+  };
+  auto moved = [](double m) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(0, 0.6, 0.8) * m;  // the camera centre moves m the other way
+    return T;
+  };
+  EXPECT_TRUE(allowedByGuess(turned(24.9), options));
+  EXPECT_FALSE(allowedByGuess(turned(25.1), options));
+  EXPECT_TRUE(allowedByGuess(turned(34.9), options, kUnverifiedGuessSlack));
+  EXPECT_FALSE(allowedByGuess(turned(35.1), options, kUnverifiedGuessSlack));
+  EXPECT_TRUE(allowedByGuess(moved(0.99), options));
+  EXPECT_FALSE(allowedByGuess(moved(1.01), options));
+  EXPECT_TRUE(allowedByGuess(moved(1.39), options, kUnverifiedGuessSlack));
+  EXPECT_FALSE(allowedByGuess(moved(1.41), options, kUnverifiedGuessSlack));
 }
 
 }  // namespace
