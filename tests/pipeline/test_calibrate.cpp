@@ -113,6 +113,26 @@ TEST(Calibrate, ACameraFarFromTheLidarIsFoundFromAGuess) {
   EXPECT_LT(centre_error, 0.03);
 }
 
+// A 190-degree fisheye beside a Livox-like LiDAR of a 70-degree view, mounted at random, calibrated with no guess:
+// the search and every judge project through the fisheye model.
+TEST(Calibrate, AFisheyeCameraMountedAtRandomIsCalibratedWithNoGuess) {
+  sim::SimulationOptions o;
+  o.seed = 9303;
+  o.scene = sim::SceneKind::Indoor;
+  o.camera = sim::CameraKind::Fisheye;
+  o.integration_s = 2.0;
+  o.random_extrinsic = true;
+  o.min_overlap = 0.15;  // the LiDAR's view covers at most a fifth of the fisheye's image
+  const sim::SimulatedCase c = sim::simulate(o);
+  const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera);
+  const auto [rotation_error, centre_error] = errors(r, c.T_camera_lidar);
+  std::printf("fisheye room, no guess: %.3f deg, %.1f cm, %s\n", rotation_error, 100 * centre_error,
+              r.ok ? "ok" : r.failure_reason.c_str());
+  EXPECT_TRUE(r.ok) << r.failure_reason;
+  EXPECT_LT(rotation_error, 0.3);
+  EXPECT_LT(centre_error, 0.03);
+}
+
 namespace {
 
 // Ten sweeps of a moving rig mounted at random, calibrated on their local map with no guess: rotation and camera
