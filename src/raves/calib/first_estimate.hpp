@@ -38,8 +38,8 @@ struct SearchScorers {
 bool allowedByGuess(const Eigen::Isometry3d& T_camera_lidar, const FirstEstimateOptions& options, double slack = 1.0);
 
 /// How much farther than the guess's trust a candidate may lie before it is verified: a search peak or a pose
-/// from matches still moves by degrees and decimetres when verified, and only where it ends is bounded (a
-/// simulated dense scan's right candidate 20 deg from its guess was dropped at the bound itself).
+/// from matches still moves when its centre is located and it is refined, and only where it ends is bounded (a
+/// simulated dense scan's right candidate lay 32 deg from a guess 20 deg from the truth).
 inline constexpr double kUnverifiedGuessSlack = 1.4;
 
 /// Candidates, best first; the guess (when given) is among them. `image_directions` are the image's vanishing
