@@ -77,8 +77,9 @@ std::optional<Case> simulatedCase(const std::string& line, const fs::path& dir, 
   const bool board = std::count(words.begin(), words.end(), "checkerboard") > 0;
   std::vector<std::string> args{raves::bench::cliPath(), "--quiet", "simulate", "--seed", words[0], "--scene", words[1],
                                 "--lidar", words[2], "--camera", words[3], "--out", dir.string(),
-                                "--image-scale", token(words, "scale", "1"), "--integration", token(words, "integration", "0.1"),
-                                "--min-overlap", token(words, "overlap", "0.5")};
+                                "--image-scale", token(words, "scale", "1"), "--integration", token(words, "integration", "0.1")};
+  if (const std::string overlap = token(words, "overlap", ""); !overlap.empty())
+    args.insert(args.end(), {"--min-overlap", overlap});
   if (board) args.push_back("--checkerboard");
   if (std::count(words.begin(), words.end(), "random-extrinsic")) args.push_back("--random-extrinsic");
   const int frames = std::stoi(token(words, "frames", "1"));

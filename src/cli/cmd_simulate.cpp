@@ -22,7 +22,7 @@ struct SimulateArgs {
   std::string scene = "outdoor", checkerboard_base = "indoor", lidar = "livox-avia", camera = "pinhole";
   std::string motion = "static", out, extrinsic, preview;
   std::uint64_t seed = 0;
-  bool random_extrinsic = false, checkerboard = false, noise_free = false;
+  bool random_extrinsic = false, checkerboard = false, noise_free = false, min_overlap_given = false;
   double min_overlap = 0.5, integration = 0.1, image_scale = 1.0;
   int frames = 1, movers = 0, image_frame = -1, width = 0;
   std::vector<double> azimuth_window;
@@ -61,6 +61,7 @@ void run(const SimulateArgs& a) {
   if (!a.extrinsic.empty()) o.extrinsic = readExtrinsic(a.extrinsic);
   o.random_extrinsic = a.random_extrinsic;
   o.min_overlap = a.min_overlap;
+  o.lower_unreachable_overlap = !a.min_overlap_given;
   o.frames = a.frames;
   if (a.image_frame >= 0) o.image_frame = a.image_frame;
   o.movers = a.movers;
@@ -71,6 +72,9 @@ void run(const SimulateArgs& a) {
   if (a.noise_free) o.noiseFree();
 
   const sim::SimulatedCase c = sim::simulate(o);
+  if (o.random_extrinsic && c.overlap < o.min_overlap)
+    spdlog::warn("no mounting of this camera and LiDAR reaches an overlap of {:.2f}; this one's is {:.2f}", o.min_overlap,
+                 c.overlap);
   sim::writeSimulatedCase(c, a.out);
   if (!a.preview.empty()) writeImage(a.preview, preview(c));
   std::size_t points = 0;
@@ -103,10 +107,13 @@ void addSimulateCommand(CLI::App& app) {
   cmd->add_flag("--random-extrinsic", args->random_extrinsic,
                 "Any rotation in SO(3) and a translation up to 0.5 m, redrawn until the overlap reaches --min-overlap")
       ->excludes(extrinsic);
-  cmd->add_option("--min-overlap", args->min_overlap,
-                  "Least fraction of imaged pixels whose direction the LiDAR's field of view covers (random mountings)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+  auto* min_overlap =
+      cmd->add_option("--min-overlap", args->min_overlap,
+                      "Least fraction of imaged pixels whose direction the LiDAR's field of view covers (random "
+                      "mountings). Not given, where no mounting reaches 0.5 (a fisheye beside a LiDAR of narrower "
+                      "view), 80 % of the best of 20000 draws")
+          ->check(CLI::Range(0.0, 1.0))
+          ->capture_default_str();
   cmd->add_option("--frames", args->frames, "Number of sweeps (rosette: integration windows)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
@@ -132,7 +139,10 @@ void addSimulateCommand(CLI::App& app) {
                   "Also write this PNG: the image beside the LiDAR intensity image seen through the camera (400 px each)");
   cmd->add_flag("--noise-free", args->noise_free,
                 "No sensor noise, vignetting, mixed points or random dropouts (for geometric checks)");
-  cmd->callback([args] { run(*args); });
+  cmd->callback([args, min_overlap] {
+    args->min_overlap_given = min_overlap->count() > 0;
+    run(*args);
+  });
 }
 
 }  // namespace raves::cli

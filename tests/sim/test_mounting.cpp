@@ -58,5 +58,24 @@ TEST(Mounting, UnreachableOverlapIsAnInputError) {
   EXPECT_THROW(randomMounting(*camera, lidarModel(LidarKind::Vlp16), 0.99, rng), InputError);
 }
 
+TEST(Mounting, AnUnreachableOverlapMayBeLoweredToMostOfTheBestReached) {
+  // A 190-degree fisheye beside a 70-degree Livox-like LiDAR: at most about a fifth of its image is covered.
+  const auto camera = makeCamera(CameraKind::Fisheye, 0.1);
+  const LidarModel lidar = lidarModel(LidarKind::LivoxAvia);
+  Rng strict(2);
+  EXPECT_THROW(randomMounting(*camera, lidar, 0.5, strict), InputError);
+  Rng lowered(2);
+  const Mounting m = randomMounting(*camera, lidar, 0.5, lowered, true);
+  EXPECT_GT(m.attempts, 20000);
+  EXPECT_LT(m.overlap, 0.3);
+  EXPECT_GT(m.overlap, 0.1);
+  EXPECT_NEAR(overlapFraction(*camera, lidar, m.T_camera_lidar.linear()), m.overlap, 1e-12);
+  // Where the rule can be met, the lowering changes nothing.
+  const auto pinhole = makeCamera(CameraKind::Pinhole, 0.1);
+  Rng a(3), b(3);
+  EXPECT_TRUE(randomMounting(*pinhole, lidar, 0.5, a).T_camera_lidar.isApprox(
+      randomMounting(*pinhole, lidar, 0.5, b, true).T_camera_lidar, 0.0));
+}
+
 }  // namespace
 }  // namespace raves::sim

@@ -59,18 +59,25 @@ double overlapFraction(const CameraModel& camera, const LidarModel& lidar, const
   return overlapOrBelow(gridBearings(camera), lidar, R_camera_lidar, 0.0);
 }
 
-Mounting randomMounting(const CameraModel& camera, const LidarModel& lidar, double min_overlap, Rng& rng) {
+Mounting randomMounting(const CameraModel& camera, const LidarModel& lidar, double min_overlap, Rng& rng,
+                        bool lower_when_unreachable) {
+  constexpr int kDraws = 20000;
   const std::vector<Eigen::Vector3d> bearings = gridBearings(camera);
   double best = 0;
-  for (int attempt = 1; attempt <= 20000; ++attempt) {
+  for (int attempt = 1; attempt <= 2 * kDraws; ++attempt) {
+    if (attempt == kDraws + 1) {
+      if (!lower_when_unreachable) break;
+      min_overlap = 0.8 * best;
+    }
     // Normalised 4D Gaussians are uniform on the unit quaternions, hence on SO(3).
     Eigen::Quaterniond q(rng.gaussian(), rng.gaussian(), rng.gaussian(), rng.gaussian());
     q.normalize();
     Eigen::Vector3d t;
     do t = Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5));
     while (t.norm() > 0.5);
-    // Exact whenever it matters, above the best so far (which is below the target): the error message names it.
-    const double overlap = overlapOrBelow(bearings, lidar, q.toRotationMatrix(), best);
+    // Exact whenever it matters, above the best so far (below the target until it is lowered): the error message
+    // names it.
+    const double overlap = overlapOrBelow(bearings, lidar, q.toRotationMatrix(), std::min(best, min_overlap));
     best = std::max(best, overlap);
     if (overlap >= min_overlap) {
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -81,8 +88,8 @@ Mounting randomMounting(const CameraModel& camera, const LidarModel& lidar, doub
   }
   char best_text[32];
   std::snprintf(best_text, sizeof best_text, "%.3f", best);
-  throw InputError("--min-overlap", "no random mounting of this camera and LiDAR reaches it; the best of 20000 draws was " +
-                                        std::string(best_text));
+  throw InputError("--min-overlap", "no random mounting of this camera and LiDAR reaches it; the best of " +
+                                        std::to_string(kDraws) + " draws was " + std::string(best_text));
 }
 
 }  // namespace raves::sim

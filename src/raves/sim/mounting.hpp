@@ -25,7 +25,10 @@ struct Mounting {
 };
 
 /// A rotation drawn uniformly from SO(3) and a translation uniformly from the 0.5 m ball, redrawn until the
-/// overlap is at least `min_overlap`. Throws InputError when 20000 draws do not reach it (naming the best).
-Mounting randomMounting(const CameraModel& camera, const LidarModel& lidar, double min_overlap, Rng& rng);
+/// overlap is at least `min_overlap`. Throws InputError when 20000 draws do not reach it (naming the best), unless
+/// `lower_when_unreachable`: the rule then becomes 80 % of the best overlap those draws reached (a fisheye
+/// beside a LiDAR of narrower view is never half covered), and the drawing goes on.
+Mounting randomMounting(const CameraModel& camera, const LidarModel& lidar, double min_overlap, Rng& rng,
+                        bool lower_when_unreachable = false);
 
 }  // namespace raves::sim

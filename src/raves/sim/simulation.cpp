@@ -36,7 +36,8 @@ SimulatedCase simulate(const SimulationOptions& options) {
     c.T_camera_lidar = *options.extrinsic;
   } else if (options.random_extrinsic) {
     Rng mount_rng = rng.fork(1);
-    const Mounting m = randomMounting(*c.camera, c.lidar, options.min_overlap, mount_rng);
+    const Mounting m = randomMounting(*c.camera, c.lidar, options.min_overlap, mount_rng,
+                                      options.lower_unreachable_overlap);
     c.T_camera_lidar = m.T_camera_lidar;
     c.mounting_attempts = m.attempts;
   } else {

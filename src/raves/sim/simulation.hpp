@@ -31,6 +31,8 @@ struct SimulationOptions {
   std::optional<Eigen::Isometry3d> extrinsic;  ///< T_camera_lidar; absent: defaultMounting() or random
   bool random_extrinsic = false;
   double min_overlap = 0.5;  ///< for random mountings, see mounting.hpp
+  /// Where no random mounting reaches `min_overlap`, hold to 80 % of the best one reached instead of failing.
+  bool lower_unreachable_overlap = false;
 
   int frames = 1;
   MotionKind motion = MotionKind::Static;
