@@ -72,8 +72,8 @@ class PinholeCamera final : public CameraModel {
   double max_radius_;
 };
 
-// Defined here so that loops over points through a known pinhole camera inline them (the search scores millions of
-// projections).
+// Defined here so that loops over points through a known pinhole or fisheye camera inline them (the search and
+// the verification score millions of projections).
 inline Eigen::Vector2d PinholeCamera::distort(const Eigen::Vector2d& xy, Eigen::Matrix2d* jacobian) const {
   const double x = xy.x(), y = xy.y();
   const double r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
@@ -148,6 +148,36 @@ inline double FisheyeCamera::thetaD(double theta, double* derivative) const {
   const double t2 = theta * theta, t4 = t2 * t2, t6 = t4 * t2, t8 = t4 * t4;
   if (derivative) *derivative = 1 + 3 * k_[0] * t2 + 5 * k_[1] * t4 + 7 * k_[2] * t6 + 9 * k_[3] * t8;
   return theta * (1 + k_[0] * t2 + k_[1] * t4 + k_[2] * t6 + k_[3] * t8);
+}
+
+inline std::optional<Eigen::Vector2d> FisheyeCamera::project(const Eigen::Vector3d& p, Matrix23d* jacobian) const {
+  const double X = p.x(), Y = p.y(), Z = p.z();
+  const double rho2 = X * X + Y * Y, rho = std::sqrt(rho2);
+  const double theta = std::atan2(rho, Z);
+  if (theta > max_theta_ || p.squaredNorm() < 1e-18) return std::nullopt;
+  if (rho < 1e-9 * std::abs(Z)) {
+    // On the axis: theta_d / rho -> 1 / Z, the pinhole limit.
+    if (jacobian) *jacobian << fx_ / Z, 0, -fx_ * X / (Z * Z), 0, fy_ / Z, -fy_ * Y / (Z * Z);
+    return Eigen::Vector2d(fx_ * X / Z + cx_, fy_ * Y / Z + cy_);
+  }
+  double dthetad;
+  const double td = thetaD(theta, &dthetad);
+  const double s = td / rho;
+  if (jacobian) {
+    const double n2 = rho2 + Z * Z;
+    const Eigen::Vector3d dtheta(Z * X / (rho * n2), Z * Y / (rho * n2), -rho / n2);
+    const Eigen::Vector3d drho(X / rho, Y / rho, 0.0);
+    const Eigen::Vector3d ds = (dthetad * dtheta * rho - td * drho) / rho2;
+    Matrix23d J;
+    J.row(0) = X * ds.transpose();
+    J.row(1) = Y * ds.transpose();
+    J(0, 0) += s;
+    J(1, 1) += s;
+    J.row(0) *= fx_;
+    J.row(1) *= fy_;
+    *jacobian = J;
+  }
+  return Eigen::Vector2d(fx_ * s * X + cx_, fy_ * s * Y + cy_);
 }
 
 inline std::optional<double> FisheyeCamera::offAxisScale(double rho, double z) const {

@@ -31,36 +31,6 @@ Eigen::Matrix3d FisheyeCamera::K() const {
   return K;
 }
 
-std::optional<Eigen::Vector2d> FisheyeCamera::project(const Eigen::Vector3d& p, Matrix23d* jacobian) const {
-  const double X = p.x(), Y = p.y(), Z = p.z();
-  const double rho2 = X * X + Y * Y, rho = std::sqrt(rho2);
-  const double theta = std::atan2(rho, Z);
-  if (theta > max_theta_ || p.squaredNorm() < 1e-18) return std::nullopt;
-  if (rho < 1e-9 * std::abs(Z)) {
-    // On the axis: theta_d / rho -> 1 / Z, the pinhole limit.
-    if (jacobian) *jacobian << fx_ / Z, 0, -fx_ * X / (Z * Z), 0, fy_ / Z, -fy_ * Y / (Z * Z);
-    return Eigen::Vector2d(fx_ * X / Z + cx_, fy_ * Y / Z + cy_);
-  }
-  double dthetad;
-  const double td = thetaD(theta, &dthetad);
-  const double s = td / rho;
-  if (jacobian) {
-    const double n2 = rho2 + Z * Z;
-    const Eigen::Vector3d dtheta(Z * X / (rho * n2), Z * Y / (rho * n2), -rho / n2);
-    const Eigen::Vector3d drho(X / rho, Y / rho, 0.0);
-    const Eigen::Vector3d ds = (dthetad * dtheta * rho - td * drho) / rho2;
-    Matrix23d J;
-    J.row(0) = X * ds.transpose();
-    J.row(1) = Y * ds.transpose();
-    J(0, 0) += s;
-    J(1, 1) += s;
-    J.row(0) *= fx_;
-    J.row(1) *= fy_;
-    *jacobian = J;
-  }
-  return Eigen::Vector2d(fx_ * s * X + cx_, fy_ * s * Y + cy_);
-}
-
 std::optional<Eigen::Vector3d> FisheyeCamera::unproject(const Eigen::Vector2d& pixel) const {
   const Eigen::Vector2d xy((pixel.x() - cx_) / fx_, (pixel.y() - cy_) / fy_);
   const double td = xy.norm();
