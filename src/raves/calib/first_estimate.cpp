@@ -78,7 +78,7 @@ std::vector<RotationCandidate> findFirstEstimates(const EdgeCloud& lidar_edges,
       searchBoth(lidar_edges, image_directions, scorers.coarse, scorers, std::nullopt, options);
   if (options.initial) {
     // The search with no prior finds rotations the finer search around the guess can miss (measured on
-    // simulated rooms); only its candidates the guess allows stay.
+    // simulated rooms); only its candidates within the guess's trust, widened by the slack, stay.
     const Eigen::Isometry3d& guess = *options.initial;
     std::erase_if(candidates, [&](const RotationCandidate& c) {
       return !allowedByGuess(c.T_camera_lidar, options, kUnverifiedGuessSlack);

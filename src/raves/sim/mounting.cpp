@@ -66,7 +66,7 @@ Mounting randomMounting(const CameraModel& camera, const LidarModel& lidar, doub
   double best = 0;
   for (int attempt = 1; attempt <= 2 * kDraws; ++attempt) {
     if (attempt == kDraws + 1) {
-      if (!lower_when_unreachable) break;
+      if (!lower_when_unreachable || best <= 0) break;  // nothing to lower to: the error names the best
       min_overlap = 0.8 * best;
     }
     // Normalised 4D Gaussians are uniform on the unit quaternions, hence on SO(3).
