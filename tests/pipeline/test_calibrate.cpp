@@ -133,6 +133,27 @@ TEST(Calibrate, AFisheyeCameraMountedAtRandomIsCalibratedWithNoGuess) {
   EXPECT_LT(centre_error, 0.03);
 }
 
+// A dense scan of grass, rocks and trees whose camera sees mostly sky: the edges let the camera centre slide along
+// the optical axis once a candidate is verified (1.98 deg / 118 cm off), and guided matching begun where the search
+// proposed the rotation (0.68 deg / 44 cm off) pins it. Reported failed either way: its restart moves 14 cm.
+TEST(Calibrate, GuidedMatchingFromTheSearchsProposalHoldsAWeakViewsCameraCentre) {
+  sim::SimulationOptions o;
+  o.seed = 7405;
+  o.scene = sim::SceneKind::SemiStructured;
+  o.integration_s = 2.0;
+  o.random_extrinsic = true;
+  const sim::SimulatedCase c = sim::simulate(o);
+  const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera);
+  const auto [rotation_error, centre_error] = errors(r, c.T_camera_lidar);
+  std::printf("semi-structured, mostly sky, no guess: %.3f deg, %.1f cm, %s\n", rotation_error, 100 * centre_error,
+              r.ok ? "ok" : r.failure_reason.c_str());
+  EXPECT_LT(rotation_error, 1.0);
+  EXPECT_LT(centre_error, 0.2);
+  if (r.ok) {
+    EXPECT_LT(centre_error, 0.10);
+  }
+}
+
 namespace {
 
 // Ten sweeps of a moving rig mounted at random, calibrated on their local map with no guess: rotation and camera

@@ -2,11 +2,12 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
-#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <opencv2/imgproc.hpp>
@@ -118,6 +119,18 @@ std::vector<MatchedEvidence> matchEveryPair(const std::vector<std::unique_ptr<Pa
 // photo-like simulated local maps it confirmed none of 113 verified poses 5-180 deg off the truth; from 17 within
 // 5 deg it confirmed 11 within 0.3 deg / 6 cm of it, and one 2.4 deg off, which the edges now reject). The best
 // few rival basins are tried; any left untried keeps the winner from standing apart.
+// The candidates proposed in the basin of `verified` (rotations within `distinct_deg`), as proposed, best first.
+std::vector<Eigen::Isometry3d> proposalsOfBasin(const std::vector<RotationCandidate>& proposed,
+                                                const Eigen::Isometry3d& verified, double distinct_deg) {
+  constexpr std::size_t kMostProposals = 2;
+  std::vector<Eigen::Isometry3d> starts;
+  for (const RotationCandidate& c : proposed)
+    if (starts.size() < kMostProposals &&
+        rotationAngleDeg(c.T_camera_lidar.rotation() * verified.rotation().transpose()) <= distinct_deg)
+      starts.push_back(c.T_camera_lidar);
+  return starts;
+}
+
 Distinctness winnerDistinctness(const std::vector<VerifiedPose>& verified, const RankingOptions& ranking,
                                 const FinalEstimator* guided_judge, std::map<std::string, double>& statistics) {
   const VerifiedPose& best = verified.front();
@@ -239,7 +252,6 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
       candidatesToVerify(candidates, matched_candidates, pairs.size(), per_search.size() / pairs.size(), judges);
   const VerificationRefinements refinements = verificationRefinements(options.distribution_weights);
   const EdgeRefinementOptions& refine = refinements.coarse_to_fine;
-  const EdgeRefinementOptions& fine_only = refinements.fine_only;
   // A distinct pose is another peak of the search: nearer ones are the same basin, less converged.
   const RankingOptions ranking{judges.informed, RotationSearchOptions{}.min_peak_separation_deg};
   std::vector<VerifiedPose> verified = verifyCandidates(to_verify, fit_edges, judges, refinements, ranking, search,
@@ -259,17 +271,43 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   // no single optimum to trust. Guided matching is repeated from there; without it (or when it confirms nothing
   // from there) the edges are refined coarse to fine, since at full resolution alone they would not walk that
   // far. (Refined coarse to fine from nudged guided poses instead, right answers on 5 of 30 dense simulated scenes
-  // ended 3.4-6.8 cm or 0.4-1.3 deg away: the coarse levels' bias.) The repeat runs beside the estimate and counts
-  // only where the estimate was guided.
+  // ended 3.4-6.8 cm or 0.4-1.3 deg away: the coarse levels' bias.) The repeat counts only where the estimate was
+  // guided.
   const Vector6d nudge = (Vector6d() << 0.005, -0.005, 0.005, 0.017, -0.017, 0.017).finished();  // 0.5 deg, 3 cm
-  FinalEstimate final_estimate;
+  // Guided matching is begun from the verified pose and from where the search proposed that pose's rotation: on
+  // weakly structured dense scans the verification lets the camera centre slide along the optical axis (0.5-0.75
+  // deg but 36-44 cm off where proposed, 0.7-2.9 deg and 78-174 cm off once verified), and from the proposal guided
+  // matching pins it (7.5-13 cm off). Of the poses it confirms, the held-out edges pick.
+  std::vector<Eigen::Isometry3d> guided_starts{verified_pose};
+  if (options.guided_matching)
+    for (const Eigen::Isometry3d& start : proposalsOfBasin(to_verify, verified_pose, ranking.distinct_deg))
+      guided_starts.push_back(start);
+  // The verified pose's repeat runs beside the estimates (its guided pose is the one most often chosen); another
+  // start's only once that start is chosen.
+  std::vector<std::optional<FinalEstimate>> guided(guided_starts.size());
   std::optional<FinalEstimate> repeated;
-  tbb::parallel_invoke(
-      [&] { final_estimate = estimator.estimate(verified_pose, refinements.of(best.fine_only)); },
-      [&] {
-        if (options.guided_matching) repeated = estimator.estimate(perturbLeft(verified_pose, nudge), fine_only);
-      });
-  if (!final_estimate.guided) repeated.reset();
+  auto repeatFrom = [&](const Eigen::Isometry3d& start) {
+    return estimator.guidedEstimate(perturbLeft(start, nudge), verified_pose);
+  };
+  if (options.guided_matching)
+    tbb::parallel_for(std::size_t(0), guided_starts.size() + 1, [&](std::size_t k) {
+      if (k < guided_starts.size()) guided[k] = estimator.guidedEstimate(guided_starts[k], verified_pose);
+      else repeated = repeatFrom(verified_pose);
+    });
+  std::optional<std::size_t> chosen;
+  double chosen_score = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < guided.size(); ++k) {
+    if (!guided[k]) continue;
+    const double score = combinedScore(judges.held_out_fine, guided[k]->refined.T_camera_lidar);
+    if (score > chosen_score) {
+      chosen = k;
+      chosen_score = score;
+    }
+  }
+  FinalEstimate final_estimate =
+      chosen ? std::move(*guided[*chosen]) : estimator.edgeEstimate(verified_pose, refinements.of(best.fine_only));
+  if (!chosen) repeated.reset();
+  else if (*chosen > 0) repeated = repeatFrom(guided_starts[*chosen]);
   const FactorSet& points = final_estimate.points;
   best.refined = final_estimate.refined;
   if (final_estimate.guided) {

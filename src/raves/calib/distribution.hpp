@@ -11,8 +11,9 @@
 namespace raves {
 
 struct DistributionAnalysis {
-  Eigen::Matrix3d V_r, V_t;  ///< eigenvectors of H_rr and H_tt (columns, eigenvalues ascending)
-  Eigen::Vector3d lambda_r, lambda_t;
+  /// Eigenvectors of H_rr and H_tt (columns, eigenvalues ascending), and their eigenvalues.
+  Eigen::Matrix3d V_r = Eigen::Matrix3d::Identity(), V_t = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d lambda_r = Eigen::Vector3d::Zero(), lambda_t = Eigen::Vector3d::Zero();
   /// Per feature: contributions along V_r's three directions, then V_t's (|F V| reduced by L1 over rows).
   std::vector<Eigen::Matrix<double, 6, 1>> contributions;
   /// Per feature: the sum of its six contributions, divided by the mean over features (mean weight 1).

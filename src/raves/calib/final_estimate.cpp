@@ -14,7 +14,8 @@ FinalEstimator::FinalEstimator(std::vector<GuidedPair> guided_pairs, const std::
       refinements_(refinements),
       guided_matching_(guided_matching) {}
 
-std::optional<GuidedEvidence> FinalEstimator::guidedFrom(const Eigen::Isometry3d& start) const {
+std::optional<GuidedEvidence> FinalEstimator::guidedFrom(const Eigen::Isometry3d& start,
+                                                        std::optional<Eigen::Isometry3d> reference) const {
   // Guided matching can follow wrong matches away from a right pose (on a simulated local map, 10 matches took a
   // pose 0.25 deg off to 2.4 deg / 28 cm off, where the held-out edges aligned 0.39 times as well): its pose is
   // taken only where the edges do not flatly contradict it. Poses it brought nearer the truth aligned them 0.94-3
@@ -28,29 +29,44 @@ std::optional<GuidedEvidence> FinalEstimator::guidedFrom(const Eigen::Isometry3d
   if (!guided_matching_) return std::nullopt;
   auto guided = guidedEvidence(guided_pairs_, camera_, start);
   if (!guided) return guided;
+  const Eigen::Isometry3d& judged_against = reference ? *reference : start;
   const double alignment = combinedScore(judges_.held_out_fine, guided->T_camera_lidar);
-  if (alignment < kMinGuidedAlignment * combinedScore(judges_.held_out_fine, start)) return std::nullopt;
+  if (alignment < kMinGuidedAlignment * combinedScore(judges_.held_out_fine, judged_against)) return std::nullopt;
   if (guided->narrowed && judges_.informed &&
-      judges_.informationBits(guided->T_camera_lidar) < kMinGuidedInformation * judges_.informationBits(start))
+      judges_.informationBits(guided->T_camera_lidar) <
+          kMinGuidedInformation * judges_.informationBits(judged_against))
     return std::nullopt;
   return guided;
 }
 
-FinalEstimate FinalEstimator::estimate(const Eigen::Isometry3d& verified_pose, const EdgeRefinementOptions& how) const {
+FinalEstimate FinalEstimator::edgeEstimate(const Eigen::Isometry3d& verified_pose,
+                                           const EdgeRefinementOptions& how) const {
   FinalEstimate estimate{verified_pose, {}, std::nullopt, {}};
-  const EdgeRefinementOptions* refinement = &how;
-  estimate.guided = guidedFrom(verified_pose);
-  if (estimate.guided) {
-    estimate.start = estimate.guided->T_camera_lidar;
-    estimate.points = estimate.guided->points;
-    refinement = &refinements_.fine_only;
-  }
+  addAgreeingMatches(estimate);
+  estimate.refined = refineWithEdges(all_edges_, estimate.points, estimate.start, how);
+  return estimate;
+}
+
+std::optional<FinalEstimate> FinalEstimator::guidedEstimate(const Eigen::Isometry3d& start,
+                                                            const Eigen::Isometry3d& verified_pose) const {
+  FinalEstimate estimate{start, {}, guidedFrom(start, verified_pose), {}};
+  if (!estimate.guided) return std::nullopt;
+  return fromGuided(std::move(estimate));
+}
+
+FinalEstimate FinalEstimator::fromGuided(FinalEstimate estimate) const {
+  estimate.start = estimate.guided->T_camera_lidar;
+  estimate.points = estimate.guided->points;
+  addAgreeingMatches(estimate);
+  estimate.refined = refineWithEdges(all_edges_, estimate.points, estimate.start, refinements_.fine_only);
+  return estimate;
+}
+
+void FinalEstimator::addAgreeingMatches(FinalEstimate& estimate) const {
   for (std::size_t i = 0; i < matched_.size(); ++i) {
     const FactorSet agreeing = agreeingPointFactors(matched_[i].matches, camera_, estimate.start, agreeingPx(), int(i));
     estimate.points.points.insert(estimate.points.points.end(), agreeing.points.begin(), agreeing.points.end());
   }
-  estimate.refined = refineWithEdges(all_edges_, estimate.points, estimate.start, *refinement);
-  return estimate;
 }
 
 }  // namespace raves

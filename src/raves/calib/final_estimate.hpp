@@ -28,14 +28,26 @@ class FinalEstimator {
                  const std::vector<PairEdges>& all_edges, const RigJudges& judges, const CameraModel& camera,
                  const VerificationRefinements& refinements, bool guided_matching);
 
-  /// Guided matching from `start`, its pose kept only where the judges do not contradict it.
-  std::optional<GuidedEvidence> guidedFrom(const Eigen::Isometry3d& start) const;
-  /// The final estimate from a verified pose, refined with `how` unless guided matching moved it.
-  FinalEstimate estimate(const Eigen::Isometry3d& verified_pose, const EdgeRefinementOptions& how) const;
+  /// Guided matching from `start`, its pose kept only where the judges do not contradict it: its held-out edges and
+  /// information are compared with those at `reference` (by default `start` itself).
+  std::optional<GuidedEvidence> guidedFrom(const Eigen::Isometry3d& start,
+                                           std::optional<Eigen::Isometry3d> reference = std::nullopt) const;
+  /// The final estimate from where guided matching, begun at `start`, confirms a pose the judges find not much
+  /// worse than `verified_pose`, refined at full resolution; nothing where it confirms none.
+  std::optional<FinalEstimate> guidedEstimate(const Eigen::Isometry3d& start,
+                                              const Eigen::Isometry3d& verified_pose) const;
+  /// The final estimate without guided matching: the edges and the matching route's agreeing matches refined
+  /// from the verified pose with `how`.
+  FinalEstimate edgeEstimate(const Eigen::Isometry3d& verified_pose, const EdgeRefinementOptions& how) const;
   /// Matching-route matches within this many pixels of the pose agree with it.
   double agreeingPx() const { return 4e-3 * camera_.width(); }
 
  private:
+  /// Refined at full resolution from guided matching's pose, with its matches.
+  FinalEstimate fromGuided(FinalEstimate estimate) const;
+  /// The matching route's matches that agree with the estimate's start join its point factors.
+  void addAgreeingMatches(FinalEstimate& estimate) const;
+
   std::vector<GuidedPair> guided_pairs_;
   const std::vector<MatchedEvidence>& matched_;
   const std::vector<PairEdges>& all_edges_;
