@@ -113,6 +113,28 @@ TEST(Calibrate, ACameraFarFromTheLidarIsFoundFromAGuess) {
   EXPECT_LT(centre_error, 0.03);
 }
 
+namespace {
+
+struct Outcome {
+  double rotation_deg = 0.0, centre_m = 0.0;
+  bool ok = false;
+};
+
+// A dense scan of `o`'s scene mounted at random, calibrated with no guess: its errors and status, printed under
+// `label`.
+Outcome calibratedAtRandomWithNoGuess(const char* label, sim::SimulationOptions o) {
+  o.integration_s = 2.0;
+  o.random_extrinsic = true;
+  const sim::SimulatedCase c = sim::simulate(o);
+  const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera);
+  const auto [rotation_error, centre_error] = errors(r, c.T_camera_lidar);
+  std::printf("%s, no guess: %.3f deg, %.1f cm, %s\n", label, rotation_error, 100 * centre_error,
+              r.ok ? "ok" : r.failure_reason.c_str());
+  return {rotation_error, centre_error, r.ok};
+}
+
+}  // namespace
+
 // A 190-degree fisheye beside a Livox-like LiDAR of a 70-degree view, mounted at random, calibrated with no guess:
 // the search and every judge project through the fisheye model.
 TEST(Calibrate, AFisheyeCameraMountedAtRandomIsCalibratedWithNoGuess) {
@@ -120,17 +142,11 @@ TEST(Calibrate, AFisheyeCameraMountedAtRandomIsCalibratedWithNoGuess) {
   o.seed = 9303;
   o.scene = sim::SceneKind::Indoor;
   o.camera = sim::CameraKind::Fisheye;
-  o.integration_s = 2.0;
-  o.random_extrinsic = true;
   o.min_overlap = 0.15;  // the LiDAR's view covers at most a fifth of the fisheye's image
-  const sim::SimulatedCase c = sim::simulate(o);
-  const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera);
-  const auto [rotation_error, centre_error] = errors(r, c.T_camera_lidar);
-  std::printf("fisheye room, no guess: %.3f deg, %.1f cm, %s\n", rotation_error, 100 * centre_error,
-              r.ok ? "ok" : r.failure_reason.c_str());
-  EXPECT_TRUE(r.ok) << r.failure_reason;
-  EXPECT_LT(rotation_error, 0.3);
-  EXPECT_LT(centre_error, 0.03);
+  const Outcome r = calibratedAtRandomWithNoGuess("fisheye room", o);
+  EXPECT_TRUE(r.ok);
+  EXPECT_LT(r.rotation_deg, 0.3);
+  EXPECT_LT(r.centre_m, 0.03);
 }
 
 // A dense scan of grass, rocks and trees whose camera sees mostly sky: the edges let the camera centre slide along
@@ -140,17 +156,11 @@ TEST(Calibrate, GuidedMatchingFromTheSearchsProposalHoldsAWeakViewsCameraCentre)
   sim::SimulationOptions o;
   o.seed = 7405;
   o.scene = sim::SceneKind::SemiStructured;
-  o.integration_s = 2.0;
-  o.random_extrinsic = true;
-  const sim::SimulatedCase c = sim::simulate(o);
-  const CalibrationResult r = calibrate(c.clouds.front(), c.image, *c.camera);
-  const auto [rotation_error, centre_error] = errors(r, c.T_camera_lidar);
-  std::printf("semi-structured, mostly sky, no guess: %.3f deg, %.1f cm, %s\n", rotation_error, 100 * centre_error,
-              r.ok ? "ok" : r.failure_reason.c_str());
-  EXPECT_LT(rotation_error, 1.0);
-  EXPECT_LT(centre_error, 0.2);
+  const Outcome r = calibratedAtRandomWithNoGuess("semi-structured, mostly sky", o);
+  EXPECT_LT(r.rotation_deg, 1.0);
+  EXPECT_LT(r.centre_m, 0.2);
   if (r.ok) {
-    EXPECT_LT(centre_error, 0.10);
+    EXPECT_LT(r.centre_m, 0.10);
   }
 }
 

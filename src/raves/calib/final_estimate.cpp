@@ -49,14 +49,12 @@ FinalEstimate FinalEstimator::edgeEstimate(const Eigen::Isometry3d& verified_pos
 
 std::optional<FinalEstimate> FinalEstimator::guidedEstimate(const Eigen::Isometry3d& start,
                                                             const Eigen::Isometry3d& verified_pose) const {
-  FinalEstimate estimate{start, {}, guidedFrom(start, verified_pose), {}};
-  if (!estimate.guided) return std::nullopt;
-  return fromGuided(std::move(estimate));
-}
-
-FinalEstimate FinalEstimator::fromGuided(FinalEstimate estimate) const {
-  estimate.start = estimate.guided->T_camera_lidar;
-  estimate.points = estimate.guided->points;
+  std::optional<GuidedEvidence> guided = guidedFrom(start, verified_pose);
+  if (!guided) return std::nullopt;
+  FinalEstimate estimate;
+  estimate.start = guided->T_camera_lidar;
+  estimate.points = guided->points;
+  estimate.guided = std::move(guided);
   addAgreeingMatches(estimate);
   estimate.refined = refineWithEdges(all_edges_, estimate.points, estimate.start, refinements_.fine_only);
   return estimate;

@@ -43,8 +43,6 @@ class FinalEstimator {
   double agreeingPx() const { return 4e-3 * camera_.width(); }
 
  private:
-  /// Refined at full resolution from guided matching's pose, with its matches.
-  FinalEstimate fromGuided(FinalEstimate estimate) const;
   /// The matching route's matches that agree with the estimate's start join its point factors.
   void addAgreeingMatches(FinalEstimate& estimate) const;
 
