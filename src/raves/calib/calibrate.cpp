@@ -113,12 +113,6 @@ std::vector<MatchedEvidence> matchEveryPair(const std::vector<std::unique_ptr<Pa
   return matched;
 }
 
-// How the winner (verified.front()) stands apart from the other verified poses. Where guided matching confirmed
-// the winner from both starts (`guided_judge` given) it judges the rivals too: a basin whose edges keep the winner
-// from standing apart is no rival when guided matching from it confirms no pose outside the winner's basin (on 13
-// photo-like simulated local maps it confirmed none of 113 verified poses 5-180 deg off the truth; from 17 within
-// 5 deg it confirmed 11 within 0.3 deg / 6 cm of it, and one 2.4 deg off, which the edges now reject). The best
-// few rival basins are tried; any left untried keeps the winner from standing apart.
 // The candidates proposed in the basin of `verified` (rotations within `distinct_deg`), as proposed, best first.
 std::vector<Eigen::Isometry3d> proposalsOfBasin(const std::vector<RotationCandidate>& proposed,
                                                 const Eigen::Isometry3d& verified, double distinct_deg) {
@@ -131,6 +125,12 @@ std::vector<Eigen::Isometry3d> proposalsOfBasin(const std::vector<RotationCandid
   return starts;
 }
 
+// How the winner (verified.front()) stands apart from the other verified poses. Where guided matching confirmed
+// the winner from both starts (`guided_judge` given) it judges the rivals too: a basin whose edges keep the winner
+// from standing apart is no rival when guided matching from it confirms no pose outside the winner's basin (on 13
+// photo-like simulated local maps it confirmed none of 113 verified poses 5-180 deg off the truth; from 17 within
+// 5 deg it confirmed 11 within 0.3 deg / 6 cm of it, and one 2.4 deg off, which the edges now reject). The best
+// few rival basins are tried; any left untried keeps the winner from standing apart.
 Distinctness winnerDistinctness(const std::vector<VerifiedPose>& verified, const RankingOptions& ranking,
                                 const FinalEstimator* guided_judge, std::map<std::string, double>& statistics) {
   const VerifiedPose& best = verified.front();
@@ -282,8 +282,8 @@ CalibrationResult calibrateAsGiven(const std::vector<CalibrationPair>& pairs, co
   if (options.guided_matching)
     for (const Eigen::Isometry3d& start : proposalsOfBasin(to_verify, verified_pose, ranking.distinct_deg))
       guided_starts.push_back(start);
-  // The verified pose's repeat runs beside the estimates (its guided pose is the one most often chosen); another
-  // start's only once that start is chosen.
+  // The verified pose's repeat runs beside the estimates, as before; another start's only once that start is
+  // chosen (each guided run takes seconds).
   std::vector<std::optional<FinalEstimate>> guided(guided_starts.size());
   std::optional<FinalEstimate> repeated;
   auto repeatFrom = [&](const Eigen::Isometry3d& start) {
